@@ -4,6 +4,16 @@ add_library(imitfilm_cli STATIC common/args.cpp common/json.cpp common/command.c
 imitfilm_flight_core(imitfilm_cli)
 target_link_libraries(imitfilm_cli PUBLIC imitfilm_rt imitfilm_rt_synthetic)
 
+# Host-only libraries of the tools themselves (the flight report). They register with
+# imitfilm_cli_link(), so they come before the property is read.
+if(IMITFILM_HOST_TOOLS)
+  foreach(_lib report imitation)
+    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${_lib}/CMakeLists.txt)
+      add_subdirectory(${_lib})
+    endif()
+  endforeach()
+endif()
+
 # Libraries that host commands may need register themselves with imitfilm_cli_link(); see
 # cmake/ImitfilmFlags.cmake.
 get_property(_cli_libs GLOBAL PROPERTY IMITFILM_CLI_LIBS)

@@ -93,8 +93,19 @@ inline constexpr std::uint32_t kSnippetSteps = 8;
 constexpr std::uint32_t lstm_step_macs(std::uint32_t in, std::uint32_t hidden) { return 4 * hidden * (in + hidden); }
 inline constexpr std::uint32_t kBgLstmIn = 128, kBgLstmHidden = 64;
 inline constexpr std::uint32_t kFgLstmIn = 6, kFgLstmHidden = 32;
-inline constexpr std::uint32_t kSnippetEmbed =
+inline constexpr std::uint32_t kSnippetEncoders =
     kSnippetSteps * (lstm_step_macs(kBgLstmIn, kBgLstmHidden) + lstm_step_macs(kFgLstmIn, kFgLstmHidden));  // 432'128
+// The live self-check (issue 8): the style network over the flight's last kLiveStyleWindow snippet
+// embeddings, FG LSTM 32 -> 32 and BG LSTM 64 -> 64 per step, attention pooling (per step and
+// branch a hidden-sized score and a hidden-sized weighted sum) and the 96 -> 5 classifier.
+inline constexpr std::uint32_t kLiveStyleWindow = 16;
+inline constexpr std::uint32_t kStyleFgHidden = 32, kStyleBgHidden = 64;
+inline constexpr std::uint32_t kLiveStyle =
+    kLiveStyleWindow * (lstm_step_macs(kFgLstmHidden, kStyleFgHidden) + lstm_step_macs(kBgLstmHidden, kStyleBgHidden) +
+                        2 * (kStyleFgHidden + kStyleBgHidden)) +
+    (kStyleFgHidden + kStyleBgHidden) * 5;  // 658'912
+inline constexpr std::uint32_t kSnippetEmbed = kSnippetEncoders + kLiveStyle;
+static_assert(kLiveStyle == 658'912);
 // Action network: MLP 1 192 -> 128 -> 64 and MLP 2 71 -> 64 -> 7. Unit: multiply-adds.
 inline constexpr std::uint32_t kActionNetwork = 192 * 128 + 128 * 64 + 71 * 64 + 64 * 7;  // 37'760
 // Camera motion (DESIGN.md section 7): subject localisation and the constant-velocity filter's
@@ -156,11 +167,11 @@ inline constexpr TaskDef kTaskDefs[] = {
     {"dji_link",          kLink,    work::kDjiLink,          "bytes",       host_cost_ps::kDjiByte,          CostSource::kMeasured},
     {"can_link",          kLink,    work::kCanLink,          "CAN frames",  host_cost_ps::kCanFrame,         CostSource::kAssumed},
     {"state_estimate",    kControl, work::kStateEstimate,    "MACs",        host_cost_ps::kFloatMac,         CostSource::kAssumed},
-    {"safety_supervisor", kControl, work::kSafetySupervisor, "checks",      host_cost_ps::kSafetyCheck,      CostSource::kAssumed},
     {"tracking_control",  kControl, work::kTrackingControl,  "commands",    host_cost_ps::kCommand,          CostSource::kAssumed},
+    {"safety_supervisor", kControl, work::kSafetySupervisor, "checks",      host_cost_ps::kSafetyCheck,      CostSource::kAssumed},
     {"camera_frame",      kVision,  work::kCameraFrame,      "pixels",      host_cost_ps::kFramePixel,       CostSource::kMeasured},
-    {"klt_motion_field",  kVision,  work::kKltMotionField,   "point tracks", host_cost_ps::kPointTrack,      CostSource::kMeasured},
     {"subject_track",     kVision,  work::kSubjectTrack,     "point tracks", host_cost_ps::kPointTrack,       CostSource::kMeasured},
+    {"klt_motion_field",  kVision,  work::kKltMotionField,   "point tracks", host_cost_ps::kPointTrack,      CostSource::kMeasured},
     {"snippet_embed",     kVision,  work::kSnippetEmbed,     "int8 MACs",   host_cost_ps::kInt8Mac,          CostSource::kMeasured},
     {"action_network",    kVision,  work::kActionNetwork,    "int8 MACs",   host_cost_ps::kInt8Mac,          CostSource::kMeasured},
     {"camera_motion",     kVision,  work::kCameraMotion,     "MACs",        host_cost_ps::kFloatMac,         CostSource::kAssumed},
@@ -169,9 +180,13 @@ inline constexpr TaskDef kTaskDefs[] = {
 inline constexpr std::size_t kTaskCount = sizeof(kTaskDefs) / sizeof(kTaskDefs[0]);
 
 // Task indices (the order of kTaskDefs; the film pipeline's App registers its tasks in this order).
+// Within a group the tasks run one after the other in this order in the same job, so a task may
+// use what an earlier one of its group computed in that job (in-group hand-over); between groups
+// values pass only through LET slots. Hence the order: the tracking controller before the safety
+// supervisor that gates its setpoint, the subject before the background tracks that exclude it.
 enum TaskIndex : std::uint8_t {
-  kDjiLinkTask, kCanLinkTask, kStateEstimateTask, kSafetySupervisorTask, kTrackingControlTask,
-  kCameraFrameTask, kKltMotionFieldTask, kSubjectTrackTask, kSnippetEmbedTask, kActionNetworkTask,
+  kDjiLinkTask, kCanLinkTask, kStateEstimateTask, kTrackingControlTask, kSafetySupervisorTask,
+  kCameraFrameTask, kSubjectTrackTask, kKltMotionFieldTask, kSnippetEmbedTask, kActionNetworkTask,
   kCameraMotionTask, kHealthTask,
 };
 static_assert(kHealthTask + 1 == kTaskCount, "TaskIndex and kTaskDefs must list the same tasks");

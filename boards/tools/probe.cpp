@@ -305,7 +305,7 @@ Measurement measure_snippet_embed(int reps) {
     return m;
   }
   time_reps(reps, m, [] {}, [&] { ok = bg.run() && fg.run(); });
-  m.work_done = ok ? work::kSnippetEmbed : 0;
+  m.work_done = ok ? work::kSnippetEncoders : 0;  // the encoders; the live style's share is priced at the same cost per MAC
   return m;
 }
 

@@ -41,7 +41,7 @@ struct FrameFeatures {
 
 class FrontEnd {
  public:
-  bool configure(const FrontEndConfig& c);
+  bool configure(const FrontEndConfig& c);  // also forgets the track: start() must come next
   // The first frame and the operator's box.
   FrontEndStatus start(const klt::ImageView& frame, const PixelBox& box);
   // The next frame, dt_s after the previous one. `detector_box` (may be null) replaces the tracker's
@@ -49,6 +49,13 @@ class FrontEnd {
   // orientation relative to the camera, from the caller's estimator or from labels.
   FrontEndStatus step(const klt::ImageView& frame, float dt_s, const PixelBox* detector_box, double orient_sin,
                       double orient_cos, FrameFeatures& out);
+  // The same step in its three parts, for the flight's three vision tasks (camera_frame,
+  // subject_track, klt_motion_field); step() is exactly begin_frame + track_subject +
+  // track_background. Each part does nothing (and says so) when called out of order.
+  FrontEndStatus begin_frame(const klt::ImageView& frame);
+  FrontEndStatus track_subject(const PixelBox* detector_box, std::uint32_t& work);
+  FrontEndStatus track_background(float dt_s, double orient_sin, double orient_cos, FrameFeatures& out);
+  bool started() const { return started_; }
   TrackerState subject_state() const { return subject_.state(); }
   const PixelBox& subject_box() const { return subject_.box(); }
 
@@ -58,6 +65,8 @@ class FrontEnd {
   klt::Pyramid pyr_[2];
   int cur_ = 0;
   bool started_ = false;
+  enum class Stage : std::uint8_t { kIdle, kFrame, kSubject } stage_ = Stage::kIdle;
+  std::uint32_t subject_work_ = 0;
   int32_t width_ = 0, height_ = 0;
   klt::TrackManager tracks_;
   SubjectTracker subject_;

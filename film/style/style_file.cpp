@@ -23,6 +23,20 @@ float get_f32(const std::uint8_t* p) {
 bool finite_nonneg(float f) { return f == f && f >= 0.0f && f < 1e9f; }
 }  // namespace
 
+// The framing and the initial action: finite and within what a camera can do.
+static bool valid_extras(const StyleSegment& s) {
+  if (!(s.framing_s >= 0.0f && s.framing_s <= 1.0f)) return false;
+  for (float o : s.start_orient) {
+    if (!(o >= -1.0f && o <= 1.0f)) return false;
+  }
+  for (int k = 0; k < 7; ++k) {
+    const float a = s.initial_action[k];
+    const float lim = k < 3 ? 10.0f : (k < 6 ? 1.5f : 1.0f);
+    if (!(a >= -lim && a <= lim)) return false;
+  }
+  return true;
+}
+
 const char* to_string(StyleFileStatus s) {
   switch (s) {
     case StyleFileStatus::kOk: return "ok";
@@ -58,6 +72,12 @@ StyleFileStatus encode_style_file(const StyleFile& f, std::uint8_t* out, std::si
       put_f32(p + 12 + 4 * k, s.probability[k]);
     }
     std::memcpy(p + 32, s.v, kStyleFeatureDim);
+    if (!valid_extras(s)) return StyleFileStatus::kBadValue;
+    p[1] = s.has_initial_action ? 1 : 0;
+    put_f32(p + 128, s.framing_s);
+    for (int k = 0; k < 7; ++k) put_f32(p + 132 + 4 * k, s.has_initial_action ? s.initial_action[k] : 0.0f);
+    put_f32(p + 160, s.start_orient[0]);
+    put_f32(p + 164, s.start_orient[1]);
   }
   rt::put_u32(out + n - 4, rt::crc32(out, n - 4));
   size = n;
@@ -88,6 +108,13 @@ StyleFileStatus decode_style_file(const std::uint8_t* data, std::size_t size, St
       if (!(s.probability[k] >= 0.0f && s.probability[k] <= 1.0f)) return StyleFileStatus::kBadValue;
     }
     std::memcpy(s.v, p + 32, kStyleFeatureDim);
+    if (p[1] > 1) return StyleFileStatus::kBadValue;
+    s.has_initial_action = p[1] == 1;
+    s.framing_s = get_f32(p + 128);
+    for (int k = 0; k < 7; ++k) s.initial_action[k] = get_f32(p + 132 + 4 * k);
+    s.start_orient[0] = get_f32(p + 160);
+    s.start_orient[1] = get_f32(p + 164);
+    if (!valid_extras(s)) return StyleFileStatus::kBadValue;
   }
   f = tmp;
   return StyleFileStatus::kOk;

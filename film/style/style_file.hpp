@@ -10,8 +10,13 @@
 //   8  u16    format version (kStyleFileVersion)
 //  10  u16    segment count (1..kMaxSegments)
 //  12  u64    model digest (the training-data digest of the blob that computed the features)
-//  20  per segment (kSegmentBytes = 128): u8 style (0..4), u8 reserved[3], f32 start_s, f32 duration_s,
-//      f32 probability[5], i8 v[96], u8 reserved[4]
+//  20  per segment (kSegmentBytes = 168): u8 style (0..4), u8 flags (bit 0: initial action known),
+//      u8 reserved[2], f32 start_s, f32 duration_s, f32 probability[5], i8 v[96], f32 framing_s (the
+//      demo's median subject height / image height, 0 when unknown), f32 initial_action[7] (the demo
+//      camera's action a = (w, v, s) at the segment's first snippet, when known: see README),
+//      f32 start_orient[2] (sin, cos of the subject's orientation relative to the camera over the
+//      segment's first snippet: how the demo starts framing the subject; (0, 0) when unknown)
+// Version 1 (128-byte segments without framing and initial action) is refused: make the file again.
 //  end u32    CRC-32 of all bytes before it
 
 #include <cstddef>
@@ -19,11 +24,11 @@
 
 namespace imitfilm::film {
 
-inline constexpr std::uint16_t kStyleFileVersion = 1;
+inline constexpr std::uint16_t kStyleFileVersion = 2;
 inline constexpr std::size_t kMaxSegments = 16;
 inline constexpr std::size_t kStyleFeatureDim = 96;
 inline constexpr std::size_t kStyleFileHeaderBytes = 20;
-inline constexpr std::size_t kSegmentBytes = 128;
+inline constexpr std::size_t kSegmentBytes = 168;
 inline constexpr std::size_t kMaxStyleFileBytes = kStyleFileHeaderBytes + kMaxSegments * kSegmentBytes + 4;
 
 struct StyleSegment {
@@ -32,6 +37,10 @@ struct StyleSegment {
   float duration_s = 0.0f;
   float probability[5] = {};
   std::int8_t v[kStyleFeatureDim] = {};
+  float framing_s = 0.0f;              // 0..1; 0: unknown
+  bool has_initial_action = false;
+  float initial_action[7] = {};        // w (rad/s, heading frame), v (direction), s
+  float start_orient[2] = {};          // (sin, cos) of phi at the segment's start; (0, 0): unknown
 };
 
 struct StyleFile {
@@ -47,7 +56,8 @@ enum class StyleFileStatus : std::uint8_t {
   kVersionMismatch,
   kBadCrc,
   kBadSegmentCount,
-  kBadValue,        // a style outside 0..4, a negative or non-finite time, a probability outside 0..1
+  kBadValue,        // a style outside 0..4, a negative or non-finite time, a probability or framing outside
+                    // 0..1, an initial action that is not finite or out of range (|w| > 10 rad/s, |v| > 1.5)
   kBufferTooSmall,
 };
 const char* to_string(StyleFileStatus s);

@@ -21,6 +21,18 @@ DjiLink::DjiLink(ByteStream& stream, const LinkConfig& config) : stream_(stream)
   if (config_.ack_timeout_us < kMinAckTimeoutUs) config_.ack_timeout_us = kMinAckTimeoutUs;
 }
 
+void DjiLink::reset() {
+  parser_ = StreamParser{};
+  sessions_ = SessionTable{};
+  telemetry_ = Telemetry{};
+  tx_head_ = tx_size_ = 0;
+  ev_head_ = ev_size_ = 0;
+  state_ = State::kNeverUp;
+  stream_open_ = true;
+  last_telemetry_us_ = 0;
+  stats_ = LinkStats{};
+}
+
 Status DjiLink::queue_tx(const std::uint8_t* frame, std::size_t size) {
   if (kTxBufferSize - tx_size_ < size) {
     ++stats_.tx_dropped;

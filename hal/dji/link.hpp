@@ -71,6 +71,9 @@ class DjiLink {
   static constexpr std::size_t kEventQueueSize = 32;
 
   explicit DjiLink(ByteStream& stream, const LinkConfig& config = LinkConfig{});
+  // Back to the state of a new link on the same stream (a new flight, or a replay of one): parser,
+  // sessions, queues, telemetry, supervision and statistics.
+  void reset();
 
   // Session 0 (no ACK): setpoints and gimbal commands.
   Status send_unacked(std::uint8_t cmd_set, std::uint8_t cmd_id, const std::uint8_t* payload,

@@ -15,6 +15,8 @@ class RecordedCamera final : public camera::Camera {
  public:
   RecordedCamera(camera::Camera* live, std::uint16_t channel) : live_(live), channel_(channel) {}
   void bind(rt::TaskContext* ctx) { ctx_ = ctx; }
+  // The device behind it (null: replay only, or no such device). Set before the first job.
+  void set_live(camera::Camera* live) { live_ = live; }
   camera::CameraStatus grab(std::uint8_t* luma, std::size_t capacity, camera::FrameInfo& info, int timeout_ms) override;
 
   // u8 status, u64 timestamp_us, u32 sequence, u32 dropped, then the luma of a kOk frame.

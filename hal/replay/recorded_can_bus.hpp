@@ -15,6 +15,8 @@ class RecordedCanBus final : public can::CanBus {
  public:
   RecordedCanBus(can::CanBus* live, std::uint16_t channel) : live_(live), channel_(channel) {}
   void bind(rt::TaskContext* ctx) { ctx_ = ctx; }
+  // The device behind it (null: replay only, or no such device). Set before the first job.
+  void set_live(can::CanBus* live) { live_ = live; }
   can::CanStatus send(const can::CanFrame& frame) override;
   can::CanStatus receive(can::CanFrame& out) override;
   static constexpr std::uint16_t kSendResultChannel = 0x8000;

@@ -19,6 +19,8 @@ class RecordedStream final : public ByteStream {
   // `live` may be null when only replaying. `channel` names the port in the log.
   RecordedStream(ByteStream* live, std::uint16_t channel) : live_(live), channel_(channel) {}
   void bind(rt::TaskContext* ctx) { ctx_ = ctx; }
+  // The device behind it (null: replay only, or no such device). Set before the first job.
+  void set_live(ByteStream* live) { live_ = live; }
 
   IoResult read(std::uint8_t* buffer, std::size_t capacity) override;
   IoResult write(const std::uint8_t* data, std::size_t size) override;

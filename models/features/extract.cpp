@@ -139,6 +139,48 @@ bool read_cache(const std::string& path, std::uint64_t key, ClipFeatures& c) {
   return static_cast<bool>(in);
 }
 
+// The features of a sequence of frames with their ground truth (the shared core of extract_clip and
+// extract_frames): FG from the true box and orientation, BG from the KLT motion field on the pixels.
+void fill_features(const std::vector<sim::FrameTruth>& frames, double fps, const std::function<void(int, cv::Mat&)>& frame_at,
+                   KltWork& work, ClipFeatures& c, const std::string& where) {
+  const int w = klt::kMaxWidth, h = klt::kMaxHeight;
+  c.frames = static_cast<int>(frames.size());
+  c.fg.assign(static_cast<std::size_t>(c.frames) * kFgDim, 0.0f);
+  c.bg.assign(static_cast<std::size_t>(c.frames) * kBgDim, 0.0f);
+  c.action.assign(static_cast<std::size_t>(c.frames) * kActDim, 0.0f);
+  const float dt_s = static_cast<float>(1.0 / fps);
+  klt::KltParams kp;  // the tracker's defaults: window 21, 3 levels, 30 iterations
+  cv::Mat grey;
+  for (int i = 0; i < c.frames; ++i) {
+    const sim::FrameTruth& t = frames[static_cast<std::size_t>(i)];
+    fg_from_box(t.box_x, t.box_y, t.box_w, t.box_h, t.orient_sin, t.orient_cos, w, h, t.visible,
+                c.fg.data() + static_cast<std::size_t>(i) * kFgDim);
+    float* a = c.action.data() + static_cast<std::size_t>(i) * kActDim;
+    for (int k = 0; k < 3; ++k) {
+      a[k] = static_cast<float>(t.action_w_rad_s[k]);
+      a[3 + k] = static_cast<float>(t.action_v_dir[k]);
+    }
+    a[6] = static_cast<float>(t.action_s);
+
+    frame_at(i, grey);
+    if (grey.cols != w || grey.rows != h || grey.type() != CV_8UC1) throw std::runtime_error(where + ": frame " + std::to_string(i) + " is not 640x480 luma");
+    klt::Pyramid& cur = work.pyr[i & 1];
+    const klt::ImageView view{grey.data, w, h, static_cast<std::int32_t>(grey.step[0])};
+    klt::Status st = cur.build(view, kp.levels, kp.win);
+    if (st != klt::Status::kOk) throw std::runtime_error(where + ": pyramid: " + klt::to_string(st));
+    klt::SubjectBox box{static_cast<float>(t.box_x), static_cast<float>(t.box_y), static_cast<float>(t.box_w),
+                        static_cast<float>(t.box_h), t.visible};
+    if (i == 0) {
+      st = work.tracks.reset(cur, box);  // frame 0 has no motion: its field stays zero
+    } else {
+      klt::MotionField field;
+      st = work.tracks.step(work.pyr[(i - 1) & 1], cur, box, kp, dt_s, field);
+      for (std::size_t k = 0; k < kBgDim; ++k) c.bg[static_cast<std::size_t>(i) * kBgDim + k] = field.values[k];
+    }
+    if (st != klt::Status::kOk) throw std::runtime_error(where + ": tracking: " + klt::to_string(st));
+  }
+}
+
 ClipFeatures extract_with(const sim::ClipLabels& labels, const std::string& labels_path, KltWork& work) {
   ClipFeatures c;
   const fs::path lp(labels_path);
@@ -153,44 +195,24 @@ ClipFeatures extract_with(const sim::ClipLabels& labels, const std::string& labe
   }
   if (labels.luma_file.empty()) throw std::runtime_error(labels_path + ": the clip has no exact luma file (write the dataset with --luma y8)");
   if (labels.fps <= 0) throw std::runtime_error(labels_path + ": fps must be positive");
-  c.fg.assign(static_cast<std::size_t>(c.frames) * kFgDim, 0.0f);
-  c.bg.assign(static_cast<std::size_t>(c.frames) * kBgDim, 0.0f);
-  c.action.assign(static_cast<std::size_t>(c.frames) * kActDim, 0.0f);
   LumaSource src((lp.parent_path() / labels.luma_file).string(), w, h, c.frames);
-  const float dt_s = static_cast<float>(1.0 / labels.fps);
-  klt::KltParams kp;  // the tracker's defaults: window 21, 3 levels, 30 iterations
-  cv::Mat grey;
-  for (int i = 0; i < c.frames; ++i) {
-    const sim::FrameTruth& t = labels.frames[static_cast<std::size_t>(i)];
-    fg_from_box(t.box_x, t.box_y, t.box_w, t.box_h, t.orient_sin, t.orient_cos, w, h, t.visible,
-                c.fg.data() + static_cast<std::size_t>(i) * kFgDim);
-    float* a = c.action.data() + static_cast<std::size_t>(i) * kActDim;
-    for (int k = 0; k < 3; ++k) {
-      a[k] = static_cast<float>(t.action_w_rad_s[k]);
-      a[3 + k] = static_cast<float>(t.action_v_dir[k]);
-    }
-    a[6] = static_cast<float>(t.action_s);
-
-    src.next(grey);
-    klt::Pyramid& cur = work.pyr[i & 1];
-    const klt::ImageView view{grey.data, w, h, static_cast<std::int32_t>(grey.step[0])};
-    klt::Status st = cur.build(view, kp.levels, kp.win);
-    if (st != klt::Status::kOk) throw std::runtime_error(labels_path + ": pyramid: " + klt::to_string(st));
-    klt::SubjectBox box{static_cast<float>(t.box_x), static_cast<float>(t.box_y), static_cast<float>(t.box_w),
-                        static_cast<float>(t.box_h), t.visible};
-    if (i == 0) {
-      st = work.tracks.reset(cur, box);  // frame 0 has no motion: its field stays zero
-    } else {
-      klt::MotionField field;
-      st = work.tracks.step(work.pyr[(i - 1) & 1], cur, box, kp, dt_s, field);
-      for (std::size_t k = 0; k < kBgDim; ++k) c.bg[static_cast<std::size_t>(i) * kBgDim + k] = field.values[k];
-    }
-    if (st != klt::Status::kOk) throw std::runtime_error(labels_path + ": tracking: " + klt::to_string(st));
-  }
+  fill_features(labels.frames, labels.fps, [&](int, cv::Mat& grey) { src.next(grey); }, work, c, labels_path);
   return c;
 }
 
 }  // namespace
+
+ClipFeatures extract_frames(const std::vector<sim::FrameTruth>& frames, double fps,
+                            const std::function<void(int, cv::Mat&)>& frame_at, const std::string& name) {
+  if (!(fps > 0)) throw std::runtime_error(name + ": fps must be positive");
+  ClipFeatures c;
+  c.name = name;
+  c.train = false;
+  c.style = frames.empty() ? 0 : static_cast<int>(frames.front().style);
+  auto work = std::make_unique<KltWork>();
+  fill_features(frames, fps, frame_at, *work, c, name);
+  return c;
+}
 
 ClipFeatures extract_clip(const std::string& labels_path) {
   const sim::ClipLabels labels = sim::read_labels(labels_path);

@@ -8,12 +8,21 @@
 #include <string>
 #include <vector>
 
+#include <opencv2/core.hpp>
+
 #include "models/features/clip_features.hpp"
+#include "sim/groundtruth/frame_truth.hpp"
 
 namespace imitfilm::models::features {
 
 // Extracts one clip. Throws std::runtime_error naming the file and the reason.
 ClipFeatures extract_clip(const std::string& labels_path);
+
+// The same features for frames that are not a file: a flight's captured frames with the ground
+// truth of the flown trajectory (closed-loop evaluation). frame_at(i, out) writes frame i (640x480
+// CV_8UC1), called once per frame in order. Throws std::runtime_error naming `name`.
+ClipFeatures extract_frames(const std::vector<sim::FrameTruth>& frames, double fps,
+                            const std::function<void(int, cv::Mat&)>& frame_at, const std::string& name);
 
 struct DatasetFeatures {
   std::vector<ClipFeatures> clips;  // plan order (file-name order); no flipped copies

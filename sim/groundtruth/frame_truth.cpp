@@ -37,24 +37,31 @@ bool ray_hits_box(const Vec3& o, const Vec3& d, const Box& b) {
 }  // namespace
 
 FrameTruth frame_truth(const ClipWorld& w, int index, double t_s) {
+  const Trajectory& traj = *w.trajectory;
+  return frame_truth_at(*w.scene, *w.subject, *w.look, *w.camera, [&](double t) { return traj.at(t); }, index, t_s,
+                        traj.style_at(t_s), traj.segment_at(t_s));
+}
+
+FrameTruth frame_truth_at(const Scene& scene, const SubjectTrack& subject, const PersonLook& look,
+                          const PinholeCamera& camera, const std::function<CameraPose(double)>& pose_at, int index,
+                          double t_s, Style style, int segment) {
   FrameTruth f;
   f.index = index;
   f.t_s = t_s;
-  const Trajectory& traj = *w.trajectory;
-  f.camera = traj.at(t_s);
-  f.segment = traj.segment_at(t_s);
-  f.style = traj.style_at(t_s);
-  const CameraMotion m = camera_motion([&](double t) { return traj.at(t); }, t_s);
+  f.camera = pose_at(t_s);
+  f.segment = segment;
+  f.style = style;
+  const CameraMotion m = camera_motion(pose_at, t_s);
   f.camera_velocity_m_s = m.velocity_world_m_s;
   f.action_w_rad_s = m.angular_velocity_h_rad_s;
   f.action_v_dir = m.velocity_dir_h;
 
-  const SubjectState st = w.subject->at(t_s);
+  const SubjectState st = subject.at(t_s);
   f.subject_position_m = st.position_m;
   f.subject_velocity_m_s = st.velocity_m_s;
   f.subject_yaw_rad = wrap_angle(st.yaw_rad);
   f.subject_smoothed_yaw_rad = wrap_angle(st.smoothed_yaw_rad);
-  f.subject_height_m = w.subject->config().height_m;
+  f.subject_height_m = subject.config().height_m;
 
   const Vec3 to_cam = f.camera.position_m - st.position_m;
   const double phi = wrap_angle(st.yaw_rad - std::atan2(to_cam.y(), to_cam.x()));
@@ -63,13 +70,13 @@ FrameTruth frame_truth(const ClipWorld& w, int index, double t_s) {
 
   // Box: the projected extent of every body part.
   std::vector<Box> parts;
-  person_boxes(st, f.subject_height_m, *w.look, parts);
-  const ViewContext view = make_view(*w.camera, f.camera);
+  person_boxes(st, f.subject_height_m, look, parts);
+  const ViewContext view = make_view(camera, f.camera);
   double x0 = 1e30, y0 = 1e30, x1 = -1e30, y1 = -1e30;
   bool any = false;
   for (const Box& b : parts) any = box_extent(view, b, x0, y0, x1, y1) || any;
   f.in_front = any;
-  const double iw = w.camera->width_px, ih = w.camera->height_px;
+  const double iw = camera.width_px, ih = camera.height_px;
   if (any) {
     f.raw_box_x = x0, f.raw_box_y = y0, f.raw_box_w = x1 - x0, f.raw_box_h = y1 - y0;
     const double cx0 = std::clamp(x0, 0.0, iw), cx1 = std::clamp(x1, 0.0, iw);
@@ -85,10 +92,10 @@ FrameTruth frame_truth(const ClipWorld& w, int index, double t_s) {
   for (double z : fr) {
     const Vec3 p(st.position_m.x(), st.position_m.y(), z * f.subject_height_m);
     Vec2 px;
-    if (!w.camera->project(world_to_camera(f.camera, p), kNearPlaneM, px)) continue;
+    if (!camera.project(world_to_camera(f.camera, p), kNearPlaneM, px)) continue;
     if (px.x() < 0 || px.y() < 0 || px.x() >= iw || px.y() >= ih) continue;
     bool hidden = false;
-    for (const Box& b : w.scene->objects) {
+    for (const Box& b : scene.objects) {
       if (ray_hits_box(f.camera.position_m, p - f.camera.position_m, b)) {
         hidden = true;
         break;

@@ -2,6 +2,7 @@
 // Ground truth of one frame, in the frames of sim/README.md ("Frames").
 
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "sim/geometry/camera.hpp"
@@ -53,5 +54,13 @@ struct ClipWorld {
 };
 
 FrameTruth frame_truth(const ClipWorld& world, int index, double t_s);
+
+// The same truth for any camera path (a flown trajectory in closed loop, sim/closed_loop): the
+// camera pose and the action come from `pose_at` (central differences of it, like the clip's
+// trajectory), the style label and segment are given. frame_truth() above is this with the clip's
+// trajectory, bit for bit.
+FrameTruth frame_truth_at(const Scene& scene, const SubjectTrack& subject, const PersonLook& look,
+                          const PinholeCamera& camera, const std::function<CameraPose(double)>& pose_at, int index,
+                          double t_s, Style style, int segment);
 
 }  // namespace imitfilm::sim

@@ -79,15 +79,16 @@ TEST(Boards, RatesAreTheDesignOnes) {
   }
 }
 
-// BRD-010: exactly the task names the pipeline uses, in their groups.
+// BRD-010: exactly the task names the pipeline uses, in their groups, in the order a job runs them
+// (the tracking controller before the supervisor that gates it, the subject before the background).
 TEST(Boards, TaskTableHasThePipelinesTasks) {
   const struct {
     const char* name;
     std::uint8_t group;
   } expected[] = {{"dji_link", b::kLink},          {"can_link", b::kLink},
-                  {"state_estimate", b::kControl}, {"safety_supervisor", b::kControl},
-                  {"tracking_control", b::kControl}, {"camera_frame", b::kVision},
-                  {"klt_motion_field", b::kVision}, {"subject_track", b::kVision},
+                  {"state_estimate", b::kControl}, {"tracking_control", b::kControl},
+                  {"safety_supervisor", b::kControl}, {"camera_frame", b::kVision},
+                  {"subject_track", b::kVision},   {"klt_motion_field", b::kVision},
                   {"snippet_embed", b::kVision},   {"action_network", b::kVision},
                   {"camera_motion", b::kVision},   {"health", b::kHealth}};
   ASSERT_EQ(std::size(expected), b::kTaskCount);
@@ -122,8 +123,11 @@ TEST(Boards, WorkBoundsRecomputed) {
   EXPECT_EQ(b::work::kKltMotionField, 2u * 8u * 8u * 16u);
   EXPECT_EQ(b::work::kSubjectTrack, 2u * 144u);
   // LSTM: 4 gates x hidden x (in + hidden) per step, 8 steps; 128->64 and 6->32.
-  EXPECT_EQ(b::work::kSnippetEmbed, 8u * (4u * 64u * (128u + 64u) + 4u * 32u * (6u + 32u)));
-  EXPECT_EQ(b::work::kSnippetEmbed, 432'128u);
+  EXPECT_EQ(b::work::kSnippetEncoders, 8u * (4u * 64u * (128u + 64u) + 4u * 32u * (6u + 32u)));
+  EXPECT_EQ(b::work::kSnippetEncoders, 432'128u);
+  // Live style over 16 snippets: LSTM 32->32 and 64->64, attention (score + sum), classifier 96->5.
+  EXPECT_EQ(b::work::kLiveStyle, 16u * (4u * 32u * 64u + 4u * 64u * 128u + 2u * 96u) + 96u * 5u);
+  EXPECT_EQ(b::work::kSnippetEmbed, b::work::kSnippetEncoders + b::work::kLiveStyle);
   EXPECT_EQ(b::work::kActionNetwork, 37'760u);
   EXPECT_EQ(b::work::kCameraFrame, 640u * 480u + 640u * 480u + 320u * 240u + 160u * 120u + 80u * 60u);
   for (std::size_t i = 0; i < b::kTaskCount; ++i) EXPECT_EQ(b::tx2_m100::kTasks[i].work_bound, b::kTaskDefs[i].work_bound);

@@ -18,7 +18,7 @@ set +e
 "$imitfilm" style --labels "$work/short.json" 2> "$work/err3"; s3=$?
 set -e
 [ "$s1" = 3 ] && grep -q "cannot read the video" "$work/err1"
-[ "$s2" = 3 ] && grep -q "box does not lie inside" "$work/err2"
+[ "$s2" = 2 ] && grep -q "does not lie inside" "$work/err2"
 [ "$s3" = 2 ] && grep -q "at least one snippet" "$work/err3"
 test ! -e "$work/x.style"
 echo "style_cli: ok"

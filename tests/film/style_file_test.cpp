@@ -23,6 +23,12 @@ StyleFile sample() {
     s.duration_s = 7.5f + static_cast<float>(i);
     for (int k = 0; k < 5; ++k) s.probability[k] = k == s.style ? 0.9f : 0.025f;
     for (std::size_t d = 0; d < kStyleFeatureDim; ++d) s.v[d] = static_cast<std::int8_t>(static_cast<int>(d) - 48 + static_cast<int>(i));
+    s.framing_s = 0.2f + 0.05f * static_cast<float>(i);
+    s.has_initial_action = i == 1;
+    const float a[7] = {0.01f, -0.02f, 0.3f, 0.1f, 0.99f, 0.0f, 0.25f};
+    for (int k = 0; k < 7; ++k) s.initial_action[k] = s.has_initial_action ? a[k] : 0.0f;
+    s.start_orient[0] = 0.6f;
+    s.start_orient[1] = -0.8f;
   }
   return f;
 }
@@ -39,6 +45,13 @@ TEST(StyleFile, STY001_RoundTrip) {
   EXPECT_EQ(g.segments[1].style, 3);
   EXPECT_FLOAT_EQ(g.segments[1].duration_s, 8.5f);
   EXPECT_EQ(g.segments[1].v[0], -47);
+  // Version 2: the demo's framing, its initial action where known, how it starts framing the subject.
+  EXPECT_FLOAT_EQ(g.segments[0].framing_s, 0.2f);
+  EXPECT_FALSE(g.segments[0].has_initial_action);
+  EXPECT_TRUE(g.segments[1].has_initial_action);
+  EXPECT_FLOAT_EQ(g.segments[1].initial_action[2], 0.3f);
+  EXPECT_FLOAT_EQ(g.segments[1].initial_action[6], 0.25f);
+  EXPECT_FLOAT_EQ(g.segments[1].start_orient[1], -0.8f);
 }
 
 TEST(StyleFile, STY002_DamagedFilesAreRefusedByName) {
@@ -50,7 +63,10 @@ TEST(StyleFile, STY002_DamagedFilesAreRefusedByName) {
   bad[40] ^= 1;
   EXPECT_EQ(decode_style_file(bad.data(), n, g), StyleFileStatus::kBadCrc);
   bad = buf;
-  rt::put_u16(bad.data() + 8, 2);
+  rt::put_u16(bad.data() + 8, kStyleFileVersion + 1);
+  EXPECT_EQ(decode_style_file(bad.data(), n, g), StyleFileStatus::kVersionMismatch);
+  bad = buf;
+  rt::put_u16(bad.data() + 8, 1);  // version 1: 128-byte segments, no framing or initial action
   EXPECT_EQ(decode_style_file(bad.data(), n, g), StyleFileStatus::kVersionMismatch);
   bad = buf;
   bad[0] = 'X';
@@ -74,6 +90,18 @@ TEST(StyleFile, STY003_TheWriterRefusesNonsense) {
   f.n_segments = 0;
   EXPECT_EQ(encode_style_file(f, buf.data(), buf.size(), n), StyleFileStatus::kBadSegmentCount);
   EXPECT_EQ(encode_style_file(sample(), buf.data(), 10, n), StyleFileStatus::kBufferTooSmall);
+  f = sample();
+  f.segments[1].framing_s = 1.5f;  // the subject cannot be taller than the image
+  EXPECT_EQ(encode_style_file(f, buf.data(), buf.size(), n), StyleFileStatus::kBadValue);
+  f = sample();
+  f.segments[1].initial_action[2] = INFINITY;
+  EXPECT_EQ(encode_style_file(f, buf.data(), buf.size(), n), StyleFileStatus::kBadValue);
+  f = sample();
+  f.segments[1].initial_action[4] = 3.0f;  // a direction longer than 1.5
+  EXPECT_EQ(encode_style_file(f, buf.data(), buf.size(), n), StyleFileStatus::kBadValue);
+  f = sample();
+  f.segments[0].start_orient[0] = NAN;
+  EXPECT_EQ(encode_style_file(f, buf.data(), buf.size(), n), StyleFileStatus::kBadValue);
 }
 
 }  // namespace

@@ -1,0 +1,238 @@
+#include "film/app/film_app.hpp"
+#include "film/app/shot_planner.hpp"
+
+#include <cstdio>
+#include <cstring>
+
+#include "hal/can/dronecan/messages.hpp"
+#include "hal/dji/wire.hpp"
+#include "models/weights/shipped.hpp"
+
+namespace imitfilm::film::app {
+
+namespace {
+// The boards' shared task table (boards/common/work_bounds.hpp), which this app implements in order.
+constexpr const char* kTaskNames[kFilmTaskCount] = {
+    "dji_link",      "can_link",       "state_estimate", "tracking_control", "safety_supervisor", "camera_frame",
+    "subject_track", "klt_motion_field", "snippet_embed", "action_network",  "camera_motion",     "health"};
+}  // namespace
+
+const char* to_string(LinkPhase p) {
+  switch (p) {
+    case LinkPhase::kActivating: return "activating";
+    case LinkPhase::kSettingRates: return "setting broadcast rates";
+    case LinkPhase::kObtainingAuthority: return "obtaining control authority";
+    case LinkPhase::kFlying: return "flying";
+    case LinkPhase::kReleasing: return "releasing control authority";
+    case LinkPhase::kDone: return "done";
+  }
+  return "unknown";
+}
+
+const char* to_string(FilmAppStatus s) {
+  switch (s) {
+    case FilmAppStatus::kOk: return "ok";
+    case FilmAppStatus::kBadConfig: return "the film configuration was refused";
+    case FilmAppStatus::kModelsRefused: return "the shipped integer networks did not configure";
+    case FilmAppStatus::kStyleMismatch:
+      return "the style file was made with other models (model digest differs): make it again with `imitfilm style`";
+    case FilmAppStatus::kFrontEndRefused: return "the perception front end refused its configuration";
+    case FilmAppStatus::kScheduleMismatch: return "the board's task table does not list the film app's tasks in order";
+  }
+  return "unknown";
+}
+
+FilmApp::FilmApp()
+    : dji_(dji_stream_), reassembler_(hal::can::dronecan::known_signature), safety_(SafetyLimits{}) {
+  FilmTask* t[kFilmTaskCount] = {&dji_link_task_,      &can_link_task_,         &state_estimate_task_,
+                                 &tracking_control_task_, &safety_supervisor_task_, &camera_frame_task_,
+                                 &subject_track_task_, &klt_motion_field_task_, &snippet_embed_task_,
+                                 &action_network_task_, &camera_motion_task_,   &health_task_};
+  for (std::size_t i = 0; i < kFilmTaskCount; ++i) {
+    t[i]->attach(this);
+    tasks_[i] = t[i];
+  }
+  planner_.step_s = 0.5;  // a waypoint is due one vision period after it becomes visible (LET)
+}
+
+CameraPose FilmApp::camera_pose(const DroneEstimate& e) const {
+  return CameraPose{e.position_m, e.yaw_rad, e.gimbal_pitch_rad};
+}
+
+void FilmApp::start_segment(std::size_t segment) {
+  if (segment >= style_.n_segments) return;
+  vision_.segment = static_cast<std::uint8_t>(segment);
+  live_count_ = 0;
+  const StyleSegment& s = style_.segments[segment];
+  if (s.has_initial_action) {
+    action_ = sanitize_action(s.initial_action);
+    have_action_ = true;
+  } else {
+    have_action_ = false;
+  }
+}
+
+void FilmApp::maybe_inject(rt::TaskContext& ctx, std::uint32_t task_index, std::uint64_t job) {
+  if (config_.inject_task != task_index || config_.inject_every == 0) return;
+  if ((job + 1) % config_.inject_every == 0) ctx.inject_cost_us(config_.inject_cost_us);
+}
+
+void FilmApp::reset_state() {
+  link_slot_ = {};
+  range_slot_ = {};
+  estimate_slot_ = {};
+  control_slot_ = {};
+  vision_slot_ = {};
+  link_command_ = {};
+  link_command_seen_ = 0;
+  link_ = {};
+  dji_.reset();
+  next_request_us_ = 0;
+  request_pending_ = false;
+  ended_since_ns_ = -1;
+  reassembler_ = hal::can::dronecan::Reassembler(hal::can::dronecan::known_signature);
+  range_ = {};
+  control_link_ = {};
+  control_range_ = {};
+  control_vision_ = {};
+  control_vision_version_ = 0;
+  last_vision_commit_ns_ = -1;
+  consecutive_vision_misses_ = 0;
+  have_home_ = false;
+  estimate_ = {};
+  wanted_ = {};
+  safety_.reset();
+  last_reason_ = SafetyReason::kNone;
+  supervising_ = false;
+  supervising_since_ns_ = 0;
+  control_ = {};
+  vision_estimate_ = {};
+  frame_ok_ = false;
+  frame_sequence_ = 0;
+  features_ = {};
+  features_fresh_ = false;
+  subject_started_this_frame_ = false;
+  subject_work_ = 0;
+  have_detection_ = false;
+  detector_sees_none_ = false;
+  orientation_.reset();
+  orient_sin_ = 0.0;
+  orient_cos_ = 1.0;
+  subject_filter_.reset();
+  fg_ring_.reset();
+  bg_ring_.reset();
+  new_snippet_ = false;
+  live_count_ = 0;
+  vision_ = {};
+  action_ = {};
+  have_action_ = false;
+  last_gimbal_pitch_rad_ = 0.0;
+  flight_start_ns_ = -1;
+  health_link_ = {};
+  health_vision_ = {};
+  health_control_ = {};
+  stats_ = {};
+}
+
+FilmAppStatus FilmApp::setup(const FilmConfig& config) {
+  if (schedule_ == nullptr || schedule_->n_tasks != kFilmTaskCount) return FilmAppStatus::kScheduleMismatch;
+  for (std::size_t i = 0; i < kFilmTaskCount; ++i) {
+    if (std::strcmp(schedule_->tasks[i].name, kTaskNames[i]) != 0) return FilmAppStatus::kScheduleMismatch;
+  }
+  config_status_ = validate(config, &style_status_);
+  if (config_status_ != FilmConfigStatus::kOk) return FilmAppStatus::kBadConfig;
+  // The flight runs on exactly what its log's config record will hold (floats rounded to f32),
+  // so a replay rebuilt from the log computes the very same bits.
+  // Decoded into locals first: a refused configuration leaves the app's own untouched.
+  static std::uint8_t encoded[kMaxFilmConfigBytes];
+  static FilmConfig candidate;
+  static StyleFile candidate_style;
+  std::size_t n = 0;
+  config_status_ = encode_film_config(config, encoded, sizeof encoded, n);
+  if (config_status_ == FilmConfigStatus::kOk) config_status_ = decode_film_config(encoded, n, candidate);
+  if (config_status_ != FilmConfigStatus::kOk) return FilmAppStatus::kBadConfig;
+  decode_style_file(candidate.style_file, candidate.style_file_size, candidate_style);
+  static models::nets::QuantModels q;  // ~1 MiB, init only
+  models::blob::BlobHeader header;
+  if (models::weights::load_shipped(q, &header) != models::blob::BlobStatus::kOk) return FilmAppStatus::kModelsRefused;
+  if (candidate_style.model_digest != header.data_digest) return FilmAppStatus::kStyleMismatch;
+  config_ = candidate;
+  style_ = candidate_style;
+  if (nets_.configure(q) != models::nets::IntStatus::kOk) return FilmAppStatus::kModelsRefused;
+  if (!front_.configure(FrontEndConfig{})) return FilmAppStatus::kFrontEndRefused;
+  reset_state();
+  return FilmAppStatus::kOk;
+}
+
+FilmAppStatus FilmApp::configure(const FilmConfig& config, const FilmDevices& devices) {
+  devices_ = devices;
+  dji_stream_.set_live(devices.dji);
+  camera_.set_live(devices.camera);
+  can_.set_live(devices.can);
+  return setup(config);
+}
+
+std::size_t FilmApp::write_config(std::uint8_t* buffer, std::size_t capacity) const {
+  std::size_t n = 0;
+  return encode_film_config(config_, buffer, capacity, n) == FilmConfigStatus::kOk ? n : 0;
+}
+
+bool FilmApp::configure_for_replay(const std::uint8_t* config, std::size_t size, char* error, std::size_t error_size) {
+  static FilmConfig c;  // large: static, init only
+  const FilmConfigStatus st = decode_film_config(config, size, c);
+  if (st != FilmConfigStatus::kOk) {
+    std::snprintf(error, error_size, "film configuration in the log refused: %s", to_string(st));
+    return false;
+  }
+  devices_ = FilmDevices{};
+  dji_stream_.set_live(nullptr);
+  camera_.set_live(nullptr);
+  can_.set_live(nullptr);
+  const FilmAppStatus s = setup(c);
+  if (s != FilmAppStatus::kOk) {
+    std::snprintf(error, error_size, "the film app cannot replay this log: %s", to_string(s));
+    return false;
+  }
+  return true;
+}
+
+void HealthTask::latch(rt::TaskContext&) {
+  // Health runs on its own thread on the board: it reads the other groups only through their
+  // LET slots, never their working state.
+  app_->health_link_ = app_->link_slot_.published();
+  app_->health_vision_ = app_->vision_slot_.published();
+  app_->health_control_ = app_->control_slot_.published();
+}
+
+void HealthTask::run(rt::TaskContext& ctx) {
+  FilmApp& a = *app_;
+  const LinkSnapshot& l = a.health_link_;
+  const VisionOutput& v = a.health_vision_;
+  const ControlOutput& c = a.health_control_;
+  // Once a second: what a person watching the flight wants to know, in the log and compared in replay.
+  std::uint8_t rec[64] = {};
+  std::size_t k = 0;
+  auto u32 = [&](std::uint64_t x) {
+    hal::dji::wire::put_u32(rec + k, static_cast<std::uint32_t>(x > 0xFFFFFFFFu ? 0xFFFFFFFFu : x));
+    k += 4;
+  };
+  rec[k++] = static_cast<std::uint8_t>(l.phase);
+  rec[k++] = static_cast<std::uint8_t>(c.command.state);
+  rec[k++] = l.link_up ? 1 : 0;
+  rec[k++] = v.segment;
+  u32(v.frames);
+  u32(v.frames_failed);
+  u32(v.detections);
+  u32(v.snippets);
+  u32(v.actions);
+  u32(l.setpoints_sent);
+  u32(v.live_agree);
+  u32(v.live_total);
+  u32(c.vision_misses_max);
+  u32(l.telemetry_pushes);
+  u32(l.request_timeouts);
+  ctx.emit(rt::RecordType::kState, channel::kStateHealth, rec, k);
+  ctx.add_work(1);
+}
+
+}  // namespace imitfilm::film::app

@@ -1,0 +1,77 @@
+#include "film/app/shot_planner.hpp"
+
+#include <cmath>
+
+namespace imitfilm::film::app {
+
+namespace {
+double clamp(double v, double lo, double hi) { return v < lo ? lo : (v > hi ? hi : v); }
+double safe(double v) { return finite(v) ? v : 0.0; }
+// Distance keeping: the network's v says which way to move and its s how large the subject should
+// be; when moving along v alone cannot reach that distance (an orbit's sideways v around a subject
+// that walks away), the rest is closed horizontally towards or away from the subject, keeping the
+// waypoint's height, within the step's speed limit.
+void keep_distance(const PlannerConfig& planner, const CameraPose& pose, Vec3 q, Waypoint& wp) {
+  const double dz = wp.position_m.z - q.z;
+  const double d_star = wp.target_distance_m;
+  if (!(d_star > 0.0) || !finite(d_star) || d_star * d_star <= dz * dz) return;
+  const double h_star = std::sqrt(d_star * d_star - dz * dz);
+  const Vec3 r{wp.position_m.x - q.x, wp.position_m.y - q.y, 0.0};
+  const double h = horizontal_norm(r);
+  if (!(h > 1e-3)) return;
+  Vec3 target{q.x + r.x * (h_star / h), q.y + r.y * (h_star / h), wp.position_m.z};
+  // The whole step (from where the camera is now) stays within max speed x step time.
+  const Vec3 step = target - pose.position_m;
+  const double n = norm(step);
+  const double limit = planner.max_speed_m_s * planner.step_s;
+  if (n > limit && n > 0.0) target = pose.position_m + (limit / n) * step;
+  wp.position_m = target;
+  wp.moved = true;
+}
+
+}  // namespace
+
+Action sanitize_action(const float next[7]) {
+  Action act;
+  for (int i = 0; i < 3; ++i) act.w[i] = clamp(safe(next[i]), -3.0, 3.0);
+  double vn = 0.0;
+  for (int i = 0; i < 3; ++i) vn += safe(next[3 + i]) * safe(next[3 + i]);
+  vn = finite(vn) && vn > 0.0 ? std::sqrt(vn) : 0.0;
+  for (int i = 0; i < 3; ++i) {
+    // A float squared fits in a double, so vn is finite and c / vn lies in [-1, 1].
+    const double c = safe(next[3 + i]);
+    act.v[i] = vn > 1.0 ? c / vn : c;
+  }
+  act.s = clamp(safe(next[6]), 0.0, 1.0);
+  return act;
+}
+
+Waypoint plan_next_waypoint(const FilmConfig& config, const PlannerConfig& planner, const CameraPose& pose, Vec3 q,
+                            const Action* action) {
+  Action act = action != nullptr ? *action : Action{};
+  Waypoint wp = plan_waypoint(planner, config.intrinsics, pose, q, act);
+  if (action == nullptr) {
+    wp.position_m = pose.position_m;  // no target distance yet: stay where the operator put us
+    wp.moved = false;
+  }
+  if (!finite(q)) return wp;
+  if (action != nullptr) keep_distance(planner, pose, q, wp);
+  // Framing assist: the network's w turns the camera as the demo's camera turned; this keeps the
+  // subject in the picture against the drift that an open-loop w accumulates.
+  const double gain = action != nullptr ? config.framing_gain : 1.0;
+  const double db = config.framing_dead_band_rad;
+  const Vec3 d = q - wp.position_m;
+  if (!(horizontal_norm(d) > 0.5)) return wp;  // overhead: the bearing is meaningless
+  const double bearing = rt::det::atan2(d.y, d.x);
+  const double ey = rt::det::wrap_pi(bearing - wp.yaw_rad);
+  if (ey > db) wp.yaw_rad = rt::det::wrap_pi(wp.yaw_rad + gain * (ey - db));
+  if (ey < -db) wp.yaw_rad = rt::det::wrap_pi(wp.yaw_rad + gain * (ey + db));
+  const double elevation = rt::det::atan2(d.z, horizontal_norm(d));
+  const double ep = elevation - wp.gimbal_pitch_rad;
+  if (ep > db) wp.gimbal_pitch_rad += gain * (ep - db);
+  if (ep < -db) wp.gimbal_pitch_rad += gain * (ep + db);
+  wp.gimbal_pitch_rad = clamp(wp.gimbal_pitch_rad, planner.min_gimbal_pitch_rad, planner.max_gimbal_pitch_rad);
+  return wp;
+}
+
+}  // namespace imitfilm::film::app

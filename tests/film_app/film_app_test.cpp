@@ -1,0 +1,271 @@
+// FAPP-030..FAPP-033: FilmApp on the host-sim board's table with no devices, on virtual time:
+// configure() refuses what a flight cannot start with; with nothing connected the app runs without
+// commanding anything; its configuration record round-trips through write_config and
+// configure_for_replay, and garbage is refused with a message.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "boards/host-sim/board.hpp"
+#include "film/app/film_app.hpp"
+#include "film_app_test_util.hpp"
+#include "models/weights/shipped.hpp"
+#include "rt/log_reader.hpp"
+#include "rt/log_writer.hpp"
+#include "rt/virtual_executor.hpp"
+
+namespace imitfilm::film::app {
+namespace {
+
+FilmApp& app() {
+  static FilmApp a;  // ~11 MiB: static storage, as on the board
+  return a;
+}
+
+std::uint64_t shipped_digest() {
+  static models::nets::QuantModels q;
+  static std::uint64_t digest = 0;
+  static bool loaded = false;
+  if (!loaded) {
+    models::blob::BlobHeader h;
+    EXPECT_EQ(models::weights::load_shipped(q, &h), models::blob::BlobStatus::kOk);
+    digest = h.data_digest;
+    loaded = true;
+  }
+  return digest;
+}
+
+FilmConfig& valid_config() {
+  static FilmConfig c;
+  EXPECT_TRUE(testing::make_config(c, shipped_digest()));
+  c.inject_task = 0xFFFFFFFFu;  // no overrun injection
+  c.inject_every = 0;
+  c.inject_cost_us = 0;
+  return c;
+}
+
+class FilmAppTest : public ::testing::Test {
+ protected:
+  void SetUp() override { app().set_schedule(boards::host_sim::kSchedule); }
+};
+
+TEST_F(FilmAppTest, FAPP030_TheHostSimTableListsTheAppsTasksAndAValidConfigConfigures) {
+  ASSERT_EQ(boards::host_sim::kSchedule.n_tasks, kFilmTaskCount);
+  EXPECT_EQ(app().configure(valid_config(), FilmDevices{}), FilmAppStatus::kOk);
+  EXPECT_EQ(app().config_status(), FilmConfigStatus::kOk);
+  EXPECT_EQ(app().style().n_segments, 2u);
+  EXPECT_EQ(app().style().model_digest, shipped_digest());
+  EXPECT_STREQ(app().name(), "film");
+  EXPECT_EQ(&app().schedule(), &boards::host_sim::kSchedule);
+  for (std::size_t i = 0; i < kFilmTaskCount; ++i) EXPECT_NE(app().tasks()[i], nullptr) << i;
+}
+
+TEST_F(FilmAppTest, FAPP030_StyleFileOfOtherModelsIsRefused) {
+  static FilmConfig c;
+  ASSERT_TRUE(testing::make_config(c, shipped_digest() ^ 1u));
+  EXPECT_EQ(app().configure(c, FilmDevices{}), FilmAppStatus::kStyleMismatch);
+  EXPECT_NE(std::string(to_string(FilmAppStatus::kStyleMismatch)).find("imitfilm style"), std::string::npos);
+}
+
+TEST_F(FilmAppTest, FAPP030_ScheduleWithOtherTaskNamesOrCountIsRefused) {
+  const rt::ScheduleTable& good = boards::host_sim::kSchedule;
+  std::array<rt::TaskSpec, kFilmTaskCount> tasks{};
+  for (std::size_t i = 0; i < kFilmTaskCount; ++i) tasks[i] = good.tasks[i];
+  for (std::size_t renamed : {std::size_t{0}, std::size_t{4}, std::size_t{11}}) {
+    std::array<rt::TaskSpec, kFilmTaskCount> t = tasks;
+    t[renamed].name = "not_a_film_task";
+    const rt::ScheduleTable bad{good.base_period_us, good.groups, good.n_groups, t.data(), t.size(),
+                                good.dispatcher_budget_us};
+    app().set_schedule(bad);
+    EXPECT_EQ(app().configure(valid_config(), FilmDevices{}), FilmAppStatus::kScheduleMismatch) << renamed;
+  }
+  // Two tasks swapped: the names are all there, the order is not.
+  {
+    std::array<rt::TaskSpec, kFilmTaskCount> t = tasks;
+    std::swap(t[3], t[4]);
+    const rt::ScheduleTable bad{good.base_period_us, good.groups, good.n_groups, t.data(), t.size(),
+                                good.dispatcher_budget_us};
+    app().set_schedule(bad);
+    EXPECT_EQ(app().configure(valid_config(), FilmDevices{}), FilmAppStatus::kScheduleMismatch);
+  }
+  // One task short.
+  const rt::ScheduleTable shorter{good.base_period_us, good.groups, good.n_groups, tasks.data(), tasks.size() - 1,
+                                  good.dispatcher_budget_us};
+  app().set_schedule(shorter);
+  EXPECT_EQ(app().configure(valid_config(), FilmDevices{}), FilmAppStatus::kScheduleMismatch);
+  app().set_schedule(good);
+  EXPECT_EQ(app().configure(valid_config(), FilmDevices{}), FilmAppStatus::kOk);
+}
+
+TEST_F(FilmAppTest, FAPP030_BadConfigIsRefusedAndSaysWhy) {
+  static FilmConfig c;
+  c = valid_config();
+  c.subject_height_m = 3.0;
+  EXPECT_EQ(app().configure(c, FilmDevices{}), FilmAppStatus::kBadConfig);
+  EXPECT_EQ(app().config_status(), FilmConfigStatus::kBadValue);
+  c = valid_config();
+  c.style_file[kStyleFileHeaderBytes + 3] ^= 0x40;
+  EXPECT_EQ(app().configure(c, FilmDevices{}), FilmAppStatus::kBadConfig);
+  EXPECT_EQ(app().config_status(), FilmConfigStatus::kBadStyleFile);
+  EXPECT_EQ(app().style_status(), StyleFileStatus::kBadCrc);
+  c = valid_config();
+  c.first_box.cx = 700.0f;
+  EXPECT_EQ(app().configure(c, FilmDevices{}), FilmAppStatus::kBadConfig);
+}
+
+// The log of a run, in memory.
+struct Log {
+  static constexpr std::size_t kRingBytes = 1u << 17;
+  std::vector<std::uint8_t> buffer = std::vector<std::uint8_t>(32u << 20);
+  std::vector<std::uint8_t> ring_storage = std::vector<std::uint8_t>(kRingBytes * 5);
+  rt::LogRing rings[5];
+  rt::MemorySink sink{buffer.data(), buffer.size()};
+  rt::FlightLogWriter writer;
+  bool open(const char* app_name) {
+    if (writer.open(sink, app_name) != rt::LogWriteStatus::kOk) return false;
+    for (std::size_t i = 0; i < 5; ++i) {
+      rings[i].init(ring_storage.data() + i * kRingBytes, kRingBytes);
+      if (writer.add_ring(rings[i]) != rt::LogWriteStatus::kOk) return false;
+    }
+    return true;
+  }
+};
+
+TEST_F(FilmAppTest, FAPP031_WithNoDevicesTenVirtualSecondsCommandNothing) {
+  ASSERT_EQ(app().configure(valid_config(), FilmDevices{}), FilmAppStatus::kOk);
+  static Log log;
+  ASSERT_TRUE(log.open(FilmApp::kName));
+  rt::VirtualExecutor ex;
+  ASSERT_EQ(ex.init(app(), &log.writer, nullptr, boards::host_sim::kName, 1), rt::ExecutorStatus::kOk);
+  ASSERT_EQ(ex.run_ticks(1000), rt::ExecutorStatus::kOk);  // 10 s at 100 Hz
+  ASSERT_EQ(ex.finish(), rt::ExecutorStatus::kOk);
+
+  // Nothing was commanded, the link never got past activation, the supervisor never engaged.
+  EXPECT_EQ(app().link().phase, LinkPhase::kActivating);
+  EXPECT_FALSE(app().link().link_up);
+  EXPECT_FALSE(app().link().have_telemetry);
+  EXPECT_EQ(app().link().setpoints_sent, 0u);
+  EXPECT_EQ(app().stats().setpoints_sent, 0u);
+  EXPECT_EQ(app().stats().gimbal_sent, 0u);
+  EXPECT_EQ(app().stats().frames, 0u);
+  EXPECT_GT(app().stats().frames_failed, 0u);  // the vision group ran and found no camera
+  EXPECT_EQ(app().safety_state(), SafetyState::kActive);
+  EXPECT_EQ(app().last_safety_reason(), SafetyReason::kNone);
+  EXPECT_FALSE(app().estimate().valid);
+  EXPECT_FALSE(app().vision().have_waypoint);
+  EXPECT_FALSE(app().control().command.send);
+  // Every group ran at its rate, no task exceeded its work bound or missed a deadline.
+  const rt::RtCounters& k = ex.counters();
+  EXPECT_EQ(k.jobs[0], 1000u);
+  EXPECT_EQ(k.jobs[1], 500u);
+  EXPECT_EQ(k.jobs[2], 40u);
+  EXPECT_EQ(k.jobs[3], 10u);
+  EXPECT_EQ(k.total_deadline_misses(), 0u);
+  EXPECT_EQ(k.total_work_bound_exceeded(), 0u);
+
+  // Read the log back: no setpoint or gimbal output, and every safety decision says "send nothing".
+  rt::LogReader r;
+  ASSERT_EQ(r.open(log.sink.data(), log.sink.size()), rt::LogOpenStatus::kOk);
+  EXPECT_STREQ(r.info().app_name, "film");
+  std::uint64_t setpoints = 0, gimbal = 0, safety = 0, safety_sent = 0, health = 0, config = 0, records = 0;
+  std::uint64_t serial_tx = 0, operator_reads = 0;
+  rt::RecordView v;
+  while (r.next(v)) {
+    ++records;
+    const auto type = static_cast<rt::RecordType>(v.header.type);
+    if (type == rt::RecordType::kSetpoint) ++setpoints;
+    if (type == rt::RecordType::kGimbalCommand) ++gimbal;
+    if (type == rt::RecordType::kConfig) ++config;
+    if (type == rt::RecordType::kSerialTx) ++serial_tx;
+    if (type == rt::RecordType::kInputBytes && v.header.length >= 2 &&
+        static_cast<std::uint16_t>(v.payload[0] | (v.payload[1] << 8)) == channel::kOperator) {
+      ++operator_reads;
+    }
+    if (type == rt::RecordType::kState && v.header.length >= 2) {
+      const std::uint16_t ch = static_cast<std::uint16_t>(v.payload[0] | (v.payload[1] << 8));
+      if (ch == channel::kStateSafety && v.header.length >= 2 + 28) {
+        ++safety;
+        if (v.payload[2 + 2] != 0) ++safety_sent;
+        EXPECT_EQ(v.payload[2 + 0], static_cast<std::uint8_t>(SafetyState::kActive));
+      }
+      if (ch == channel::kStateHealth) ++health;
+    }
+  }
+  EXPECT_EQ(r.stats().corrupt_spans, 0u);
+  EXPECT_EQ(r.stats().log_gaps, 0u);
+  EXPECT_EQ(config, 1u);
+  EXPECT_EQ(setpoints, 0u);
+  EXPECT_EQ(gimbal, 0u);
+  EXPECT_EQ(safety, 500u);  // one decision per control job
+  EXPECT_EQ(safety_sent, 0u);
+  EXPECT_EQ(health, 10u);
+  EXPECT_EQ(operator_reads, 500u);  // the buttons are read (and logged) every control job
+  // The link kept trying to reach the flight controller (with no port every write reports "closed").
+  EXPECT_GT(serial_tx, 0u);
+  std::printf("[FAPP-031] 10 s virtual, no devices: %llu log records, %zu bytes, %llu serial writes\n",
+              static_cast<unsigned long long>(records), log.sink.size(), static_cast<unsigned long long>(serial_tx));
+}
+
+TEST_F(FilmAppTest, FAPP032_ConfigRecordRoundTripsThroughReplayConfiguration) {
+  ASSERT_EQ(app().configure(valid_config(), FilmDevices{}), FilmAppStatus::kOk);
+  std::vector<std::uint8_t> a(kMaxFilmConfigBytes);
+  const std::size_t n = app().write_config(a.data(), a.size());
+  ASSERT_EQ(n, kFilmConfigHeaderBytes + valid_config().style_file_size);
+  EXPECT_EQ(app().write_config(a.data(), n - 1), 0u);  // does not fit: 0, as rt::App demands
+  a.resize(n);
+  // The record is exactly the codec's encoding of the configuration.
+  std::vector<std::uint8_t> direct(kMaxFilmConfigBytes);
+  std::size_t dn = 0;
+  ASSERT_EQ(encode_film_config(valid_config(), direct.data(), direct.size(), dn), FilmConfigStatus::kOk);
+  direct.resize(dn);
+  EXPECT_EQ(a, direct);
+  char err[256] = "untouched";
+  ASSERT_TRUE(app().configure_for_replay(a.data(), a.size(), err, sizeof err)) << err;
+  std::vector<std::uint8_t> b(kMaxFilmConfigBytes);
+  b.resize(app().write_config(b.data(), b.size()));
+  EXPECT_EQ(a, b);
+  EXPECT_EQ(app().style().n_segments, 2u);
+}
+
+TEST_F(FilmAppTest, FAPP033_ReplayConfigurationRefusesGarbageWithAMessage) {
+  char err[256];
+  // Random bytes, an empty record, a truncated record.
+  std::vector<std::uint8_t> junk(300);
+  std::uint32_t x = 12345;
+  for (auto& b : junk) {
+    x = x * 1664525u + 1013904223u;
+    b = static_cast<std::uint8_t>(x >> 24);
+  }
+  err[0] = '\0';
+  EXPECT_FALSE(app().configure_for_replay(junk.data(), junk.size(), err, sizeof err));
+  EXPECT_NE(std::string(err).find("refused"), std::string::npos) << err;
+  EXPECT_NE(std::string(err).find(to_string(FilmConfigStatus::kBadMagic)), std::string::npos) << err;
+  err[0] = '\0';
+  EXPECT_FALSE(app().configure_for_replay(junk.data(), 0, err, sizeof err));
+  EXPECT_GT(std::strlen(err), 10u);
+  std::vector<std::uint8_t> rec(kMaxFilmConfigBytes);
+  std::size_t n = 0;
+  ASSERT_EQ(encode_film_config(valid_config(), rec.data(), rec.size(), n), FilmConfigStatus::kOk);
+  err[0] = '\0';
+  EXPECT_FALSE(app().configure_for_replay(rec.data(), n - 1, err, sizeof err));
+  EXPECT_NE(std::string(err).find(to_string(FilmConfigStatus::kTooShort)), std::string::npos) << err;
+  // A well-formed record whose style file was made with other models: the app says it cannot replay.
+  static FilmConfig other;
+  ASSERT_TRUE(testing::make_config(other, shipped_digest() + 1));
+  ASSERT_EQ(encode_film_config(other, rec.data(), rec.size(), n), FilmConfigStatus::kOk);
+  err[0] = '\0';
+  EXPECT_FALSE(app().configure_for_replay(rec.data(), n, err, sizeof err));
+  EXPECT_NE(std::string(err).find("cannot replay"), std::string::npos) << err;
+  // A tiny error buffer is never overrun.
+  char tiny[8];
+  std::memset(tiny, 'x', sizeof tiny);
+  EXPECT_FALSE(app().configure_for_replay(junk.data(), junk.size(), tiny, 4));
+  EXPECT_EQ(tiny[3], '\0');
+  EXPECT_EQ(tiny[4], 'x');
+}
+
+}  // namespace
+}  // namespace imitfilm::film::app

@@ -1,0 +1,261 @@
+// FAPP-020..FAPP-022: random, NaN and infinite network outputs through the runtime's real chain
+// (sanitize_action -> plan_next_waypoint -> track_waypoint -> SafetySupervisor::step -> the DJI
+// conversions): every value that would leave the runtime is finite and inside SafetyLimits{}.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <random>
+
+#include "film/app/film_app.hpp"
+#include "film/app/shot_planner.hpp"
+#include "film/motion/tracking_controller.hpp"
+#include "film/safety/safety_supervisor.hpp"
+
+#ifndef IMITFILM_FAPP_PROPERTY_CASES
+#define IMITFILM_FAPP_PROPERTY_CASES 100000
+#endif
+
+namespace imitfilm::film::app {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr float kFInf = std::numeric_limits<float>::infinity();
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
+
+class Gen {
+ public:
+  explicit Gen(std::uint64_t seed) : rng_(seed) {}
+  double uni(double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng_); }
+  bool chance(double p) { return uni(0.0, 1.0) < p; }
+  int pick(int n) { return std::uniform_int_distribution<int>(0, n - 1)(rng_); }
+  // One network output component: ordinary values, huge ones, infinities, NaN, denormals, zeros.
+  float component() {
+    switch (pick(10)) {
+      case 0: case 1: case 2: case 3: return static_cast<float>(std::normal_distribution<double>(0, 1)(rng_));
+      case 4: return static_cast<float>(uni(-3.0, 3.0));
+      case 5: return static_cast<float>((chance(0.5) ? 1 : -1) * std::pow(10.0, uni(3.0, 38.5)));  // up to FLT_MAX
+      case 6: return chance(0.5) ? kFInf : -kFInf;
+      case 7: return std::numeric_limits<float>::quiet_NaN();
+      case 8: return static_cast<float>((chance(0.5) ? 1 : -1) * std::numeric_limits<float>::denorm_min() * uni(1, 1e6));
+      default: return chance(0.5) ? 0.0f : -0.0f;
+    }
+  }
+  // Sometimes-broken doubles for the subject centre and timing.
+  double wild(double ordinary) {
+    switch (pick(40)) {
+      case 0: return kNan;
+      case 1: return kInf;
+      case 2: return -kInf;
+      case 3: return (chance(0.5) ? 1 : -1) * 1e200;
+      default: return ordinary;
+    }
+  }
+
+ private:
+  std::mt19937_64 rng_;
+};
+
+bool fin(double v) { return std::isfinite(v); }
+
+TEST(SetpointProperty, FAPP020_SanitizedActionIsFiniteAndBounded) {
+  Gen g(7);
+  for (int i = 0; i < 20000; ++i) {
+    float raw[7];
+    for (float& x : raw) x = g.component();
+    const Action a = sanitize_action(raw);
+    double vn = 0;
+    for (int k = 0; k < 3; ++k) {
+      ASSERT_TRUE(fin(a.w[k]) && std::fabs(a.w[k]) <= 3.0) << i;
+      ASSERT_TRUE(fin(a.v[k])) << i;
+      vn += a.v[k] * a.v[k];
+    }
+    ASSERT_LE(std::sqrt(vn), 1.0 + 1e-12) << i;
+    ASSERT_TRUE(fin(a.s) && a.s >= 0.0 && a.s <= 1.0) << i;
+  }
+  // Non-finite components are zero motion, finite ones pass (clamped).
+  const float raw[7] = {kFInf, std::numeric_limits<float>::quiet_NaN(), 0.5f, 0.0f, 0.0f, 0.25f, 2.0f};
+  const Action a = sanitize_action(raw);
+  EXPECT_EQ(a.w[0], 0.0);
+  EXPECT_EQ(a.w[1], 0.0);
+  EXPECT_EQ(a.w[2], 0.5);
+  EXPECT_EQ(a.v[2], 0.25);  // shorter than 1: kept (a hovering camera's label)
+  EXPECT_EQ(a.s, 1.0);
+}
+
+// "A v longer than 1 is normalised" (shot_planner.hpp). Fails against the shot_planner.cpp of this
+// writing for components beyond 1e6: they are clamped to 1e6 before the division by the unclamped
+// norm, so the direction comes out far shorter than 1 (see the report).
+TEST(SetpointProperty, FAPP020_LongDirectionIsNormalisedToUnitLength) {
+  for (float big : {2.0f, 1e3f, 1e7f, 1e20f}) {
+    const float raw[7] = {0, 0, 0, big, -big, 0, 0.5f};
+    const Action a = sanitize_action(raw);
+    EXPECT_NEAR(std::sqrt(a.v[0] * a.v[0] + a.v[1] * a.v[1] + a.v[2] * a.v[2]), 1.0, 1e-9) << big;
+    EXPECT_NEAR(a.v[0], -a.v[1], 1e-12) << big;
+  }
+}
+
+// Whatever the action and the predicted subject centre (NaN, infinite, huge), a finite pose gives a
+// finite waypoint with the gimbal pitch inside the planner's range, due when the planner says.
+TEST(SetpointProperty, FAPP021_WaypointIsFiniteForAnyActionAndSubjectCentre) {
+  PlannerConfig planner{};
+  planner.step_s = 0.5;
+  static FilmConfig config;
+  config = FilmConfig{};
+  Gen g(21);
+  for (int i = 0; i < 20000; ++i) {
+    float raw[7];
+    for (float& x : raw) x = g.component();
+    const Action act = sanitize_action(raw);
+    config.framing_gain = g.uni(0.0, 1.0);
+    const CameraPose pose{Vec3{g.uni(-130, 130), g.uni(-130, 130), g.uni(-5, 80)}, g.uni(-kPi, kPi),
+                          g.uni(planner.min_gimbal_pitch_rad, planner.max_gimbal_pitch_rad)};
+    const Vec3 q{g.wild(pose.position_m.x + g.uni(-40, 40)), g.wild(pose.position_m.y + g.uni(-40, 40)),
+                 g.wild(g.uni(0.0, 2.0))};
+    const bool with_action = g.chance(0.9);
+    const Waypoint wp = plan_next_waypoint(config, planner, pose, q, with_action ? &act : nullptr);
+    ASSERT_TRUE(finite(wp.position_m) && fin(wp.yaw_rad) && fin(wp.gimbal_pitch_rad)) << "case " << i;
+    ASSERT_LE(std::fabs(wp.yaw_rad), kPi + 1e-12) << "case " << i;
+    ASSERT_GE(wp.gimbal_pitch_rad, planner.min_gimbal_pitch_rad) << "case " << i;
+    ASSERT_LE(wp.gimbal_pitch_rad, planner.max_gimbal_pitch_rad) << "case " << i;
+    ASSERT_EQ(wp.due_in_s, planner.step_s) << "case " << i;
+    // One step never asks for more than the planner's speed allows (8 m/s x 0.5 s), and before the
+    // first action the drone holds its position.
+    const Vec3 d = wp.position_m - pose.position_m;
+    ASSERT_LE(norm(d), planner.max_speed_m_s * planner.step_s + 1e-9) << "case " << i;
+    if (!with_action) {
+      ASSERT_EQ(norm(d), 0.0) << "case " << i;
+    }
+  }
+}
+
+TEST(SetpointProperty, FAPP022_RandomNanAndInfiniteNetworkOutputsNeverLeaveTheRuntimeOutOfLimits) {
+  const SafetyLimits lim{};
+  ASSERT_EQ(validate(lim), nullptr);
+  SafetySupervisor sup(lim);
+  const TrackingConfig tracking{};
+  PlannerConfig planner{};
+  planner.step_s = 0.5;  // as FilmApp sets it
+  static FilmConfig config;  // only intrinsics and framing are used by the planner
+  config = FilmConfig{};
+  Gen g(0x5EED0F1Dull);
+  const int n_cases = IMITFILM_FAPP_PROPERTY_CASES;
+  std::uint64_t nonfinite_outputs = 0, nonfinite_components = 0, nonfinite_waypoints = 0,
+                nonfinite_wanted = 0, sent = 0, limited = 0, nonfinite_position = 0;
+  std::uint64_t states[5] = {};
+  rt::TimeNs now = 0;
+  const auto t0 = std::chrono::steady_clock::now();
+  for (int i = 0; i < n_cases; ++i) {
+    now += 20 * rt::kNsPerMs;
+    float raw[7];
+    bool bad = false;
+    for (float& x : raw) {
+      x = g.component();
+      if (!std::isfinite(x)) {
+        bad = true;
+        ++nonfinite_components;
+      }
+    }
+    nonfinite_outputs += bad ? 1 : 0;
+    config.framing_gain = g.uni(0.0, 1.0);
+    config.framing_dead_band_rad = g.uni(0.0, 0.3);
+
+    const Action act = sanitize_action(raw);
+    const CameraPose pose{Vec3{g.uni(-130, 130), g.uni(-130, 130), g.uni(-5, 80)}, g.uni(-kPi, kPi),
+                          g.uni(planner.min_gimbal_pitch_rad, planner.max_gimbal_pitch_rad)};
+    Vec3 q{pose.position_m.x + g.uni(-40, 40), pose.position_m.y + g.uni(-40, 40), g.uni(0.0, 2.0)};
+    q.x = g.wild(q.x);
+    q.y = g.wild(q.y);
+    q.z = g.wild(q.z);
+    const Waypoint wp = plan_next_waypoint(config, planner, pose, q, g.chance(0.9) ? &act : nullptr);
+    if (!finite(wp.position_m) || !fin(wp.yaw_rad) || !fin(wp.gimbal_pitch_rad)) ++nonfinite_waypoints;
+
+    // The drone has moved a little since the plan; sometimes its position is not trustworthy.
+    SafetyInputs in;
+    in.now_ns = now;
+    in.position_m = Vec3{pose.position_m.x + g.uni(-1, 1), pose.position_m.y + g.uni(-1, 1),
+                         pose.position_m.z + g.uni(-1, 1)};
+    if (g.chance(0.03)) {
+      in.position_m.x = g.chance(0.5) ? kNan : kInf;
+      ++nonfinite_position;
+    }
+    in.velocity_m_s = Vec3{g.uni(-8, 8), g.uni(-8, 8), g.uni(-3, 3)};
+    in.yaw_rad = g.wild(rt::det::wrap_pi(pose.yaw_rad + g.uni(-0.2, 0.2)));
+    in.gimbal_pitch_rad = g.wild(pose.pitch_rad + g.uni(-0.05, 0.05));
+    double since_plan_s = g.uni(0.0, 1.0);
+    switch (g.pick(10)) {
+      case 0: since_plan_s = 0.0; break;
+      case 1: since_plan_s = -g.uni(0.0, 1e3); break;
+      case 2: since_plan_s = g.uni(1e3, 1e12); break;
+      case 3: since_plan_s = g.chance(0.5) ? kNan : (g.chance(0.5) ? kInf : -kInf); break;
+      default: break;
+    }
+    const Setpoint wanted = track_waypoint(tracking, wp, since_plan_s, in.position_m, in.yaw_rad, in.gimbal_pitch_rad);
+    if (!fin(wanted.vx_m_s) || !fin(wanted.vy_m_s) || !fin(wanted.vz_m_s) || !fin(wanted.yaw_rate_rad_s) ||
+        !fin(wanted.gimbal_pitch_rate_rad_s)) {
+      ++nonfinite_wanted;
+    }
+
+    in.last_telemetry_ns = now - static_cast<rt::TimeNs>(g.chance(0.9) ? g.uni(0, 1.5e8) : g.uni(0, 5e8));
+    in.subject_visible = g.chance(0.8);
+    in.subject_last_seen_ns = now - static_cast<rt::TimeNs>(g.chance(0.9) ? g.uni(0, 5e8) : g.uni(0, 6e9));
+    in.subject_position_m = g.chance(0.95) ? Vec3{q.x, q.y, q.z - 0.875} : Vec3{kNan, kNan, kNan};
+    in.subject_height_m = 1.75;
+    in.have_authority = !g.chance(0.002);
+    in.rc_in_f_mode = !g.chance(0.002);
+    in.battery_percent = g.chance(0.99) ? g.uni(25, 100) : g.uni(0, 25);
+    in.consecutive_vision_misses = g.chance(0.98) ? 0u : static_cast<std::uint32_t>(g.pick(4));
+    in.operator_end = g.chance(0.001);
+    in.operator_resume = g.chance(0.05);
+    // Ended is final in a flight; start a new one now and then so every state is visited.
+    if (sup.state() == SafetyState::kEnded && g.chance(0.05)) sup.reset();
+
+    const SafeCommand cmd = sup.step(in, wanted);
+    ++states[static_cast<int>(cmd.state)];
+    sent += cmd.send ? 1 : 0;
+    limited += cmd.limited != 0 ? 1 : 0;
+    const Setpoint& s = cmd.setpoint;
+    ASSERT_TRUE(fin(s.vx_m_s) && fin(s.vy_m_s) && fin(s.vz_m_s) && fin(s.yaw_rate_rad_s) &&
+                fin(s.gimbal_pitch_rate_rad_s))
+        << "case " << i;
+    ASSERT_LE(std::hypot(s.vx_m_s, s.vy_m_s), lim.max_horizontal_speed_m_s * (1 + 1e-12)) << "case " << i;
+    ASSERT_LE(std::fabs(s.vz_m_s), lim.max_vertical_speed_m_s) << "case " << i;
+    ASSERT_LE(std::fabs(s.yaw_rate_rad_s), lim.max_yaw_rate_rad_s) << "case " << i;
+    ASSERT_LE(std::fabs(s.gimbal_pitch_rate_rad_s), lim.max_gimbal_pitch_rate_rad_s) << "case " << i;
+
+    // What the link task puts on the wire.
+    const hal::dji::Setpoint d = to_dji_setpoint(s);
+    const hal::dji::GimbalSpeed gs = to_dji_gimbal_speed(s.gimbal_pitch_rate_rad_s);
+    ASSERT_EQ(d.flag, 0x48) << "case " << i;
+    ASSERT_TRUE(std::isfinite(d.x) && std::isfinite(d.y) && std::isfinite(d.z) && std::isfinite(d.yaw)) << "case " << i;
+    ASSERT_LE(std::hypot(static_cast<double>(d.x), static_cast<double>(d.y)), 8.0 * (1 + 1e-6)) << "case " << i;
+    ASSERT_LE(std::fabs(d.z), 3.0f) << "case " << i;
+    ASSERT_LE(std::fabs(d.yaw), 90.0f * (1 + 1e-6f)) << "case " << i;  // deg/s
+    ASSERT_LE(std::abs(gs.pitch_ddeg_s), 900) << "case " << i;          // 0.1 deg/s
+    ASSERT_EQ(gs.yaw_ddeg_s, 0);
+    ASSERT_EQ(gs.roll_ddeg_s, 0);
+  }
+  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::printf(
+      "[FAPP-022] %d network outputs in %.3f s: %llu with a non-finite component (%llu non-finite components), "
+      "%llu non-finite waypoints, %llu non-finite wanted setpoints, %llu non-finite positions; sent %llu, limited %llu; "
+      "states active %llu hover %llu silent %llu hold %llu ended %llu\n",
+      n_cases, secs, static_cast<unsigned long long>(nonfinite_outputs),
+      static_cast<unsigned long long>(nonfinite_components), static_cast<unsigned long long>(nonfinite_waypoints),
+      static_cast<unsigned long long>(nonfinite_wanted), static_cast<unsigned long long>(nonfinite_position),
+      static_cast<unsigned long long>(sent), static_cast<unsigned long long>(limited),
+      static_cast<unsigned long long>(states[0]), static_cast<unsigned long long>(states[1]),
+      static_cast<unsigned long long>(states[2]), static_cast<unsigned long long>(states[3]),
+      static_cast<unsigned long long>(states[4]));
+  // The generator really produced the hard cases, and the supervisor really was in every state.
+  EXPECT_GT(nonfinite_outputs, static_cast<std::uint64_t>(n_cases) / 2);
+  EXPECT_GT(nonfinite_wanted, 0u);
+  for (std::uint64_t c : states) EXPECT_GT(c, 0u);
+  EXPECT_GT(limited, 0u);
+}
+
+}  // namespace
+}  // namespace imitfilm::film::app

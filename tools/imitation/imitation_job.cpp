@@ -1,0 +1,141 @@
+#include "tools/imitation/imitation_job.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <stdexcept>
+
+#include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
+
+#include "rt/log_reader.hpp"
+#include "sim/groundtruth/labels_io.hpp"
+
+namespace imitfilm::imitation {
+
+namespace {
+double since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+bool ends_with(const std::string& s, const char* suffix) {
+  const std::size_t n = std::strlen(suffix);
+  return s.size() >= n && s.compare(s.size() - n, n, suffix) == 0;
+}
+}  // namespace
+
+DemoInput load_demo(const std::string& path, const double* box) {
+  DemoInput d;
+  d.description = path.substr(path.rfind('/') + 1);
+  if (ends_with(path, ".json")) {
+    const sim::ClipLabels labels = sim::read_labels(path);
+    if (labels.luma_file.empty()) throw std::runtime_error(path + ": the demo has no exact frames (render it with --luma y8)");
+    const std::string dir = path.find('/') == std::string::npos ? "." : path.substr(0, path.rfind('/'));
+    std::ifstream in(dir + "/" + labels.luma_file, std::ios::binary);
+    if (!in) throw std::runtime_error("cannot read the demo's frames '" + dir + "/" + labels.luma_file + "'");
+    for (std::size_t i = 0; i < labels.frames.size(); ++i) {
+      cv::Mat f(480, 640, CV_8UC1);
+      in.read(reinterpret_cast<char*>(f.data), 640 * 480);
+      if (!in) throw std::runtime_error("the demo's frame file is shorter than its labels say");
+      d.frames.push_back(f);
+    }
+    d.style = extract_style_from_labels(path);
+    return d;
+  }
+  if (box == nullptr) throw std::runtime_error("a demo video needs the subject's first box: --box x,y,w,h");
+  cv::VideoCapture cap(path);
+  if (!cap.isOpened()) throw std::runtime_error("cannot read the video '" + path + "' (missing, or a format OpenCV cannot decode)");
+  cv::Mat bgr, grey;
+  for (int i = 0; i < 100000 && cap.read(bgr); ++i) {
+    if (bgr.channels() == 3) {
+      cv::cvtColor(bgr, grey, cv::COLOR_BGR2GRAY);
+    } else {
+      grey = bgr.clone();
+    }
+    d.frames.push_back(grey.clone());
+  }
+  d.style = extract_style_from_video(path, box);
+  return d;
+}
+
+DemoInput demo_from_style_file(const std::string& path, std::vector<std::uint8_t>& raw) {
+  DemoInput d;
+  d.description = path.substr(path.rfind('/') + 1);
+  d.style.file = read_style_file(path, &raw);
+  return d;
+}
+
+std::vector<std::uint8_t> style_file_bytes(const film::StyleFile& f) {
+  std::vector<std::uint8_t> b(film::kMaxStyleFileBytes);
+  std::size_t n = 0;
+  const film::StyleFileStatus st = film::encode_style_file(f, b.data(), b.size(), n);
+  if (st != film::StyleFileStatus::kOk) throw std::runtime_error(std::string("style file: ") + film::to_string(st));
+  b.resize(n);
+  return b;
+}
+
+bool replay_log(const std::string& path, rt::ReplayReport& report) {
+  rt::MappedFile file;
+  if (!file.open(path.c_str())) {
+    std::snprintf(report.error, sizeof report.error, "cannot read '%s': %s", path.c_str(), std::strerror(file.error_number()));
+    return false;
+  }
+  rt::Replayer replayer;
+  if (replayer.open(file.data(), file.size(), report) != rt::LogOpenStatus::kOk) {
+    std::snprintf(report.error, sizeof report.error, "'%s' is not a readable flight log", path.c_str());
+    return false;
+  }
+  rt::App* app = rt::AppRegistry::instance().create(report.config.app);
+  if (app == nullptr) {
+    std::snprintf(report.error, sizeof report.error, "the log was written by app '%s', which this tool lacks", report.config.app);
+    return false;
+  }
+  char err[256];
+  if (!app->configure_for_replay(report.config.app_config, report.config.app_config_size, err, sizeof err)) {
+    std::snprintf(report.error, sizeof report.error, "%s", err);
+    return false;
+  }
+  return replayer.run(*app, report);
+}
+
+JobResult run_imitation(const DemoInput& demo, const std::vector<std::uint8_t>& style_raw, const JobOptions& o,
+                        const std::string& title) {
+  JobResult r;
+  r.log_path = o.out_dir + "/flight.log";
+  FlightSetup setup;
+  setup.style_file = style_raw;
+  setup.scene_seed = o.scene_seed;
+  setup.log_path = r.log_path;
+  setup.framing_gain = o.framing_gain;
+  if (o.progress) setup.progress = [&](double t, double total) { o.progress("flying", t, total); };
+  auto t0 = std::chrono::steady_clock::now();
+  r.flight = fly(setup);
+  r.fly_s = since(t0);
+  if (!r.flight.ok) throw std::runtime_error("the flight could not run: " + r.flight.error);
+  t0 = std::chrono::steady_clock::now();
+  r.verdict = judge_capture(r.flight, demo.style.file, flown_thresholds());
+  r.judge_s = since(t0);
+  t0 = std::chrono::steady_clock::now();
+  if (o.progress) o.progress("replaying the flight log", 0, 0);
+  r.replay_identical = replay_log(r.log_path, r.replay) && r.replay.mismatches == 0 && r.replay.digest == r.flight.digest;
+  r.replay_s = since(t0);
+  t0 = std::chrono::steady_clock::now();
+  char digest[17];
+  std::snprintf(digest, sizeof digest, "%016llx", static_cast<unsigned long long>(r.replay.digest));
+  std::vector<std::pair<std::string, std::string>> facts = {
+      {"demo", demo.description},
+      {"scene seed", std::to_string(o.scene_seed)},
+      {"flight", std::to_string(r.flight.flight_s) + " s simulated, " + std::to_string(r.flight.ticks) + " ticks"},
+      {"safety at the end", film::to_string(r.flight.final_state)},
+      {"deadline misses", std::to_string(r.flight.deadline_misses)},
+      {"replay", std::to_string(r.replay.outputs) + " outputs, " + std::to_string(r.replay.mismatches) +
+                     " mismatches, digest " + digest},
+      {"live self-check", std::to_string(r.flight.stats.live_agree) + " of " + std::to_string(r.flight.stats.live_total) +
+                              " snippets classified as the demo segment's style"},
+  };
+  r.files = write_flight_outputs(o.out_dir, title, demo, r.flight, r.verdict, facts, r.log_path);
+  r.files_s = since(t0);
+  return r;
+}
+
+}  // namespace imitfilm::imitation

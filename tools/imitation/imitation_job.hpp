@@ -1,0 +1,49 @@
+#pragma once
+// One whole imitation job, as `imitfilm imitate` and `imitfilm demo` run it: the demo's style, the
+// flight in a new scene with its flight log, the verdicts, the files, and the replay of the log
+// (every output reproduced). Host only. Errors throw std::runtime_error saying what to do.
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "rt/replay.hpp"
+#include "tools/imitation/capture_eval.hpp"
+#include "tools/imitation/flight_outputs.hpp"
+
+namespace imitfilm::imitation {
+
+// A demo from the simulator's labels file (NAME.json with its exact frames) or from a video and
+// the subject's first box (x, y, w, h; required for a video).
+DemoInput load_demo(const std::string& path, const double* box);
+// Only a style file: no frames, no curve.
+DemoInput demo_from_style_file(const std::string& path, std::vector<std::uint8_t>& raw);
+// The style file bytes of a demo's extraction.
+std::vector<std::uint8_t> style_file_bytes(const film::StyleFile& f);
+
+struct JobOptions {
+  std::string out_dir;
+  std::uint64_t scene_seed = 1;
+  double framing_gain = 0.5;
+  std::function<void(const char* phase, double t_s, double total_s)> progress;
+};
+
+struct JobResult {
+  FlightResult flight;
+  CaptureVerdict verdict;
+  rt::ReplayReport replay{};
+  bool replay_identical = false;
+  std::string log_path;
+  WrittenFiles files;
+  double fly_s = 0.0, judge_s = 0.0, files_s = 0.0, replay_s = 0.0;
+};
+
+JobResult run_imitation(const DemoInput& demo, const std::vector<std::uint8_t>& style_raw, const JobOptions& options,
+                        const std::string& title);
+
+// Replays a flight log of the film app (or any registered app); fills `report`. False with the
+// reason in report.error when it cannot run.
+bool replay_log(const std::string& path, rt::ReplayReport& report);
+
+}  // namespace imitfilm::imitation

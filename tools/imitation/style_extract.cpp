@@ -1,0 +1,230 @@
+#include "tools/imitation/style_extract.hpp"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <stdexcept>
+
+#include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
+
+#include "film/perception/front_end.hpp"
+#include "film/style/segmenter.hpp"
+#include "models/features/extract.hpp"
+#include "models/nets/int_networks.hpp"
+#include "models/weights/shipped.hpp"
+
+namespace imitfilm::imitation {
+
+namespace {
+constexpr std::size_t kSnippet = 8;
+constexpr std::size_t kStride = 4;
+
+void softmax(const float* logits, float* p) {
+  float m = logits[0];
+  for (int k = 1; k < 5; ++k) m = std::max(m, logits[k]);
+  float sum = 0;
+  for (int k = 0; k < 5; ++k) sum += (p[k] = std::exp(logits[k] - m));
+  for (int k = 0; k < 5; ++k) p[k] /= sum;
+}
+
+models::nets::IntNetworks& networks(std::uint64_t& digest) {
+  static models::nets::QuantModels q;
+  static models::nets::IntNetworks nets;
+  static bool loaded = false;
+  static std::uint64_t data_digest = 0;
+  if (!loaded) {
+    models::blob::BlobHeader header;
+    if (models::weights::load_shipped(q, &header) != models::blob::BlobStatus::kOk ||
+        nets.configure(q) != models::nets::IntStatus::kOk) {
+      throw std::runtime_error("the shipped models do not load (rebuild: models/weights)");
+    }
+    data_digest = header.data_digest;
+    loaded = true;
+  }
+  digest = data_digest;
+  return nets;
+}
+}  // namespace
+
+StyleExtraction classify_features(const std::vector<float>& fg, const std::vector<float>& bg, int frames, double fps,
+                                  bool segment, const std::vector<float>* action) {
+  if (frames < static_cast<int>(kSnippet)) {
+    throw std::runtime_error("the video has " + std::to_string(frames) + " frames; a style needs at least one snippet of " +
+                             std::to_string(kSnippet) + " frames (2 s at 4 fps)");
+  }
+  StyleExtraction r;
+  r.frames = frames;
+  r.fps = fps;
+  const std::size_t n = (static_cast<std::size_t>(frames) - kSnippet) / kStride + 1;
+  if (n > models::kMaxStyleSteps) {
+    throw std::runtime_error("the video has " + std::to_string(n) + " snippets; the style network takes at most " +
+                             std::to_string(models::kMaxStyleSteps) + " (cut the video)");
+  }
+  r.snippets = n;
+  std::uint64_t digest = 0;
+  models::nets::IntNetworks& nets = networks(digest);
+  std::vector<std::int8_t> fe(n * models::kFgEmbedding), be(n * models::kBgEmbedding);
+  for (std::size_t k = 0; k < n; ++k) {
+    if (nets.encode_fg(fg.data() + k * kStride * 6, fe.data() + k * models::kFgEmbedding) != models::nets::IntStatus::kOk ||
+        nets.encode_bg(bg.data() + k * kStride * 128, be.data() + k * models::kBgEmbedding) != models::nets::IntStatus::kOk) {
+      throw std::runtime_error("snippet " + std::to_string(k) + " could not be encoded (non-finite features?)");
+    }
+  }
+  r.curve.resize(n);
+  std::vector<std::size_t> starts{0};
+  film::StyleSegmenter seg;
+  std::int8_t v[96];
+  float logits[5];
+  for (std::size_t k = 0; k < n; ++k) {
+    r.curve_t_s.push_back(static_cast<double>(k * kStride + kSnippet) / fps);
+    for (int attempt = 0; attempt < 2; ++attempt) {
+      const std::size_t s0 = starts.back();
+      nets.style(fe.data() + s0 * models::kFgEmbedding, be.data() + s0 * models::kBgEmbedding, k - s0 + 1, v, logits);
+      softmax(logits, r.curve[k].data());
+      if (!segment || !seg.observe(r.curve[k].data())) break;
+      starts.push_back(k);  // cut before this snippet: reset and feed it again
+      r.cut_t_s.push_back(static_cast<double>(k * kStride) / fps);
+    }
+  }
+  film::StyleFile& sf = r.file;
+  sf.model_digest = digest;
+  for (std::size_t i = 0; i < starts.size() && sf.n_segments < film::kMaxSegments; ++i) {
+    const std::size_t s0 = starts[i];
+    const std::size_t s1 = i + 1 < starts.size() ? starts[i + 1] : n;  // exclusive
+    film::StyleSegment& out = sf.segments[sf.n_segments++];
+    nets.style(fe.data() + s0 * models::kFgEmbedding, be.data() + s0 * models::kBgEmbedding, s1 - s0, out.v, logits);
+    softmax(logits, out.probability);
+    int best = 0;
+    for (int c = 1; c < 5; ++c) best = out.probability[c] > out.probability[best] ? c : best;
+    out.style = static_cast<std::uint8_t>(best);
+    out.start_s = static_cast<float>(static_cast<double>(s0 * kStride) / fps);
+    const double end_s = i + 1 < starts.size() ? static_cast<double>(s1 * kStride) / fps : static_cast<double>(frames) / fps;
+    out.duration_s = static_cast<float>(end_s - out.start_s);
+    // Framing: the median on-screen height of the visible subject over the segment's frames.
+    const std::size_t f0 = s0 * kStride;
+    const std::size_t f1 = std::min(static_cast<std::size_t>(frames), i + 1 < starts.size() ? s1 * kStride : static_cast<std::size_t>(frames));
+    std::vector<float> hs;
+    for (std::size_t f = f0; f < f1; ++f) {
+      const float h = fg[f * 6 + 3];
+      if (h > 0.0f) hs.push_back(h);
+    }
+    if (!hs.empty()) {
+      std::nth_element(hs.begin(), hs.begin() + static_cast<long>(hs.size() / 2), hs.end());
+      out.framing_s = std::min(1.0f, hs[hs.size() / 2]);
+    }
+    // How the demo starts framing the subject: its mean orientation over the first snippet.
+    double os = 0.0, oc = 0.0;
+    int seen = 0;
+    for (std::size_t f = f0; f < f0 + kSnippet && f < static_cast<std::size_t>(frames); ++f) {
+      if (fg[f * 6 + 3] <= 0.0f) continue;
+      os += fg[f * 6 + 4];
+      oc += fg[f * 6 + 5];
+      ++seen;
+    }
+    const double on = std::sqrt(os * os + oc * oc);
+    if (seen > 0 && on > 1e-6) {
+      out.start_orient[0] = static_cast<float>(os / on);
+      out.start_orient[1] = static_cast<float>(oc / on);
+    }
+    // The demo camera's action at the end of the segment's first snippet (a_k of the training data).
+    const std::size_t fa = f0 + kSnippet - 1;
+    if (action != nullptr && action->size() >= static_cast<std::size_t>(frames) * 7 && fa < static_cast<std::size_t>(frames)) {
+      bool ok = true;
+      for (int k = 0; k < 7; ++k) {
+        const float a = (*action)[fa * 7 + static_cast<std::size_t>(k)];
+        const float lim = k < 3 ? 10.0f : (k < 6 ? 1.5f : 1.0f);
+        ok = ok && a >= -lim && a <= lim;
+        out.initial_action[k] = a;
+      }
+      out.has_initial_action = ok;
+      if (!ok) std::fill(out.initial_action, out.initial_action + 7, 0.0f);
+    }
+  }
+  return r;
+}
+
+StyleExtraction extract_style_from_labels(const std::string& labels_path) {
+  const models::features::ClipFeatures c = models::features::extract_clip(labels_path);
+  return classify_features(c.fg, c.bg, c.frames, 4.0, true, &c.action);
+}
+
+StyleExtraction extract_style_from_video(const std::string& path, const double box[4]) {
+  if (::access(path.c_str(), R_OK) != 0) {
+    throw std::runtime_error("cannot read the video '" + path + "': " + std::strerror(errno));
+  }
+  cv::VideoCapture cap(path);
+  if (!cap.isOpened()) throw std::runtime_error("cannot read the video '" + path + "' (missing, or a format OpenCV cannot decode)");
+  const double fps_read = cap.get(cv::CAP_PROP_FPS);
+  const double fps = fps_read > 0 ? fps_read : 4.0;
+  static film::FrontEnd front;  // ~9 MiB: static storage
+  front.configure(film::FrontEndConfig{});
+  std::vector<float> fg, bg;
+  int frames = 0;
+  cv::Mat bgr, grey;
+  for (int i = 0; i < 100000 && cap.read(bgr); ++i) {
+    if (bgr.channels() == 3) {
+      cv::cvtColor(bgr, grey, cv::COLOR_BGR2GRAY);
+    } else {
+      grey = bgr;
+    }
+    if (grey.cols != 640 || grey.rows != 480) {
+      throw std::runtime_error("the video is " + std::to_string(grey.cols) + "x" + std::to_string(grey.rows) +
+                               "; the models take 640x480 frames: resize it first");
+    }
+    const klt::ImageView view{grey.data, grey.cols, grey.rows, static_cast<int32_t>(grey.step[0])};
+    film::FrameFeatures ff;
+    if (i == 0) {
+      const film::PixelBox b{static_cast<float>(box[0] + box[2] / 2), static_cast<float>(box[1] + box[3] / 2),
+                             static_cast<float>(box[2]), static_cast<float>(box[3])};
+      if (front.start(view, b) != film::FrontEndStatus::kOk) {
+        throw std::runtime_error("the box does not lie inside the 640x480 image (or is smaller than 6 px)");
+      }
+      ff.fg = film::make_fg_feature(b.cx, b.cy, b.w, b.h, 640, 480, 0.0, 1.0);  // frame 0 has no motion
+    } else if (front.step(view, static_cast<float>(1.0 / fps), nullptr, 0.0, 1.0, ff) != film::FrontEndStatus::kOk) {
+      throw std::runtime_error("frame " + std::to_string(i) + " could not be processed");
+    }
+    fg.insert(fg.end(), ff.fg.begin(), ff.fg.end());
+    bg.insert(bg.end(), ff.bg.begin(), ff.bg.end());
+    ++frames;
+  }
+  if (frames == 0) throw std::runtime_error("the video '" + path + "' has no frames OpenCV can decode");
+  return classify_features(fg, bg, frames, fps);
+}
+
+void write_style_file(const film::StyleFile& f, const std::string& path) {
+  std::uint8_t buf[film::kMaxStyleFileBytes];
+  std::size_t n = 0;
+  const film::StyleFileStatus st = film::encode_style_file(f, buf, sizeof buf, n);
+  if (st != film::StyleFileStatus::kOk) throw std::runtime_error(std::string("style file: ") + film::to_string(st));
+  const std::string tmp = path + ".partial";
+  std::FILE* fp = std::fopen(tmp.c_str(), "wb");
+  bool ok = fp != nullptr && std::fwrite(buf, 1, n, fp) == n;
+  if (fp != nullptr) ok = std::fclose(fp) == 0 && ok;
+  if (!ok || std::rename(tmp.c_str(), path.c_str()) != 0) {
+    throw std::runtime_error("cannot write the style file '" + path + "': " + std::strerror(errno));
+  }
+}
+
+film::StyleFile read_style_file(const std::string& path, std::vector<std::uint8_t>* raw) {
+  std::FILE* fp = std::fopen(path.c_str(), "rb");
+  if (fp == nullptr) throw std::runtime_error("cannot read the style file '" + path + "': " + std::strerror(errno));
+  std::vector<std::uint8_t> data(film::kMaxStyleFileBytes + 1);
+  const std::size_t n = std::fread(data.data(), 1, data.size(), fp);
+  std::fclose(fp);
+  data.resize(n);
+  film::StyleFile f;
+  const film::StyleFileStatus st = film::decode_style_file(data.data(), data.size(), f);
+  if (st != film::StyleFileStatus::kOk) {
+    throw std::runtime_error("'" + path + "' is not a usable style file: " + film::to_string(st) +
+                             " (make it again with `imitfilm style --out`)");
+  }
+  if (raw != nullptr) *raw = data;
+  return f;
+}
+
+}  // namespace imitfilm::imitation

@@ -1,0 +1,43 @@
+#pragma once
+// Style extraction (paper sections 4.1-4.2 and 4.5) on the shipped integer networks, the same code
+// the flight binary runs: per-frame features -> 8-frame snippets every 4 frames -> embeddings -> the
+// per-snippet probability curve of the five styles -> the 0.6 cut rule -> a style file with each
+// segment's style feature. Host only (OpenCV reads videos). Errors throw std::runtime_error with a
+// message that says what was wrong and what to do.
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "film/style/style_file.hpp"
+
+namespace imitfilm::imitation {
+
+struct StyleExtraction {
+  int frames = 0;
+  double fps = 4.0;
+  std::size_t snippets = 0;
+  std::vector<double> curve_t_s;                 // end time of each snippet
+  std::vector<std::array<float, 5>> curve;       // probabilities per snippet (within its segment)
+  std::vector<double> cut_t_s;                   // where the 0.6 rule cut
+  film::StyleFile file{};                        // the segments, with their style features
+};
+
+// From per-frame features (frames x 6 and frames x 128, frame-major). `segment` false: one segment
+// over the whole sequence (classification of footage that is known to be one shot).
+// `action` (frames x 7, optional): the demo camera's own action per frame where it is known (the
+// simulator's labels); each segment's initial action is then that of its first snippet. The framing
+// (median on-screen subject height) comes from the FG features.
+StyleExtraction classify_features(const std::vector<float>& fg, const std::vector<float>& bg, int frames, double fps,
+                                  bool segment = true, const std::vector<float>* action = nullptr);
+// From the simulator's labels file and exact frames (the features the models were trained on).
+StyleExtraction extract_style_from_labels(const std::string& labels_path);
+// From a 640x480 video and the subject's first box (x, y, w, h, top-left, pixels): median flow.
+StyleExtraction extract_style_from_video(const std::string& video_path, const double box[4]);
+
+// Writes the style file atomically (FILE.partial, then rename). Throws on failure.
+void write_style_file(const film::StyleFile& f, const std::string& path);
+// Reads and checks a style file. Throws with the reason (version, CRC, truncation...).
+film::StyleFile read_style_file(const std::string& path, std::vector<std::uint8_t>* raw = nullptr);
+
+}  // namespace imitfilm::imitation
