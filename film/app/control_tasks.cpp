@@ -9,6 +9,7 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kDegToRad = kPi / 180.0;
 constexpr double kEarthRadiusM = 6378137.0;  // WGS-84 equatorial radius (local tangent plane)
 constexpr rt::TimeNs kVisionPeriodNs = 250 * rt::kNsPerMs;
+constexpr rt::TimeNs kControlPeriodNs = 20 * rt::kNsPerMs;
 // The RC's mode channel reads +8000 in F mode; anything above half of it counts (DESIGN.md s.8).
 constexpr std::int16_t kFModeThreshold = 4000;
 // Ops of one estimate step counted as multiply-adds: two lat/lon conversions, the quaternion yaw,
@@ -18,7 +19,7 @@ constexpr std::uint32_t kEstimateMacs = 64;
 double quiet_nan() { return __builtin_nan(""); }
 }  // namespace
 
-void StateEstimateTask::latch(rt::TaskContext&) {
+void StateEstimateTask::latch(rt::TaskContext& ctx) {
   FilmApp& a = *app_;
   a.control_link_ = a.link_slot_.published();
   a.control_range_ = a.range_slot_.published();
@@ -26,18 +27,25 @@ void StateEstimateTask::latch(rt::TaskContext&) {
   a.control_vision_ = a.vision_slot_.published();
   if (v != a.control_vision_version_) {
     a.control_vision_version_ = v;
-    a.last_vision_commit_ns_ = -1;  // set in run() from this job's release
+    a.last_vision_commit_ns_ = ctx.release_ns;
+    // A vision job is committed at the first 250 ms boundary after it finished: one committed
+    // later than its own deadline (release + period; seen here within one control period) missed it.
+    const bool late = ctx.release_ns - a.control_vision_.frame_ns > kVisionPeriodNs + kControlPeriodNs;
+    a.vision_late_streak_ = late ? a.vision_late_streak_ + 1 : 0;
   }
 }
 
 void StateEstimateTask::run(rt::TaskContext& ctx) {
   FilmApp& a = *app_;
-  a.maybe_inject(ctx, 2, ctx.job);
+  a.maybe_inject(ctx);
   const LinkSnapshot& l = a.control_link_;
   const hal::dji::Telemetry& t = l.telemetry;
+  // Items come at different rates (battery and RC at 10 Hz): a field holds the latest value of
+  // its item once any push has carried it.
+  const std::uint16_t seen = l.seen_items;
   DroneEstimate& e = a.estimate_;
-  if (a.last_vision_commit_ns_ < 0) a.last_vision_commit_ns_ = ctx.release_ns;
-  if (l.have_telemetry && (t.present & hal::dji::telemetry_bit::kPosition) != 0 && finite(t.latitude_rad) &&
+  if (a.last_vision_commit_ns_ < 0) a.last_vision_commit_ns_ = ctx.release_ns;  // the flight's first job
+  if (l.have_telemetry && (seen & hal::dji::telemetry_bit::kPosition) != 0 && finite(t.latitude_rad) &&
       finite(t.longitude_rad) && t.latitude_rad > -1.6 && t.latitude_rad < 1.6) {
     if (!a.have_home_) {
       a.have_home_ = true;
@@ -49,17 +57,17 @@ void StateEstimateTask::run(rt::TaskContext& ctx) {
     e.position_m = Vec3{east, north, static_cast<double>(t.height_m)};
     e.valid = finite(e.position_m);
   }
-  if ((t.present & hal::dji::telemetry_bit::kVelocity) != 0) {
+  if ((seen & hal::dji::telemetry_bit::kVelocity) != 0) {
     e.velocity_m_s = Vec3{t.velocity_m_s.y, t.velocity_m_s.x, t.velocity_m_s.z};
   }
-  if ((t.present & hal::dji::telemetry_bit::kQuaternion) != 0) {
+  if ((seen & hal::dji::telemetry_bit::kQuaternion) != 0) {
     e.yaw_rad = enu_yaw_from_dji_quaternion(t.q0, t.q1, t.q2, t.q3);
   }
   // Body rates are FRD: a positive z rate turns clockwise seen from above; ENU yaw turns the other way.
-  if ((t.present & hal::dji::telemetry_bit::kAngularRate) != 0) e.yaw_rate_rad_s = -t.angular_rate_rad_s.z;
-  if ((t.present & hal::dji::telemetry_bit::kGimbal) != 0) e.gimbal_pitch_rad = t.gimbal_pitch_deg * kDegToRad;
-  if ((t.present & hal::dji::telemetry_bit::kBattery) != 0) e.battery_percent = t.battery_percent;
-  if ((t.present & hal::dji::telemetry_bit::kRc) != 0) e.rc_in_f_mode = t.rc_mode > kFModeThreshold;
+  if ((seen & hal::dji::telemetry_bit::kAngularRate) != 0) e.yaw_rate_rad_s = -t.angular_rate_rad_s.z;
+  if ((seen & hal::dji::telemetry_bit::kGimbal) != 0) e.gimbal_pitch_rad = t.gimbal_pitch_deg * kDegToRad;
+  if ((seen & hal::dji::telemetry_bit::kBattery) != 0) e.battery_percent = t.battery_percent;
+  if ((seen & hal::dji::telemetry_bit::kRc) != 0) e.rc_in_f_mode = t.rc_mode > kFModeThreshold;
   e.authority_lost = l.authority_lost;
   e.flying = l.phase == LinkPhase::kFlying;
   e.last_telemetry_ns = l.last_telemetry_ns;
@@ -68,8 +76,11 @@ void StateEstimateTask::run(rt::TaskContext& ctx) {
   ctx.add_work(kEstimateMacs);
   // Vision deadlines: a vision job that finished in time is committed at every 250 ms boundary, so
   // the time since the last commit says how many vision deadlines in a row have passed without one.
+  // Two ways to miss vision deadlines in a row: jobs that keep finishing late (each committed a
+  // period late), and a job that does not finish at all (no commit for whole periods).
   const rt::TimeNs since = ctx.release_ns - a.last_vision_commit_ns_;
-  a.consecutive_vision_misses_ = since > 0 ? static_cast<std::uint32_t>(since / kVisionPeriodNs) : 0;
+  const std::uint32_t waiting = since > 0 ? static_cast<std::uint32_t>(since / kVisionPeriodNs) : 0;
+  a.consecutive_vision_misses_ = waiting > a.vision_late_streak_ ? waiting : a.vision_late_streak_;
   if (a.consecutive_vision_misses_ > a.stats_.vision_misses_max) a.stats_.vision_misses_max = a.consecutive_vision_misses_;
 }
 
@@ -82,6 +93,7 @@ void TrackingControlTask::latch(rt::TaskContext&) {}
 
 void TrackingControlTask::run(rt::TaskContext& ctx) {
   FilmApp& a = *app_;
+  a.maybe_inject(ctx);
   const DroneEstimate& e = a.estimate_;  // this job's estimate (same group, earlier task)
   const VisionOutput& v = a.control_vision_;
   Setpoint s{};
@@ -95,6 +107,7 @@ void TrackingControlTask::run(rt::TaskContext& ctx) {
 
 void SafetySupervisorTask::run(rt::TaskContext& ctx) {
   FilmApp& a = *app_;
+  a.maybe_inject(ctx);
   const DroneEstimate& e = a.estimate_;
   const VisionOutput& v = a.control_vision_;
   // The operator's buttons, logged so replay presses them at the same tick.

@@ -72,9 +72,9 @@ void FilmApp::start_segment(std::size_t segment) {
   }
 }
 
-void FilmApp::maybe_inject(rt::TaskContext& ctx, std::uint32_t task_index, std::uint64_t job) {
-  if (config_.inject_task != task_index || config_.inject_every == 0) return;
-  if ((job + 1) % config_.inject_every == 0) ctx.inject_cost_us(config_.inject_cost_us);
+void FilmApp::maybe_inject(rt::TaskContext& ctx) {
+  if (config_.inject_task != ctx.task_id || config_.inject_every == 0) return;
+  if ((ctx.job + 1) % config_.inject_every == 0) ctx.inject_cost_us(config_.inject_cost_us);
 }
 
 void FilmApp::reset_state() {
@@ -97,6 +97,7 @@ void FilmApp::reset_state() {
   control_vision_ = {};
   control_vision_version_ = 0;
   last_vision_commit_ns_ = -1;
+  vision_late_streak_ = 0;
   consecutive_vision_misses_ = 0;
   have_home_ = false;
   estimate_ = {};
@@ -206,6 +207,7 @@ void HealthTask::latch(rt::TaskContext&) {
 
 void HealthTask::run(rt::TaskContext& ctx) {
   FilmApp& a = *app_;
+  a.maybe_inject(ctx);
   const LinkSnapshot& l = a.health_link_;
   const VisionOutput& v = a.health_vision_;
   const ControlOutput& c = a.health_control_;

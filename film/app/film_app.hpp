@@ -215,7 +215,8 @@ class FilmApp final : public rt::App {
 
   FilmAppStatus setup(const FilmConfig& config);
   void reset_state();
-  void maybe_inject(rt::TaskContext& ctx, std::uint32_t task_index, std::uint64_t job);
+  // Test hook (FilmConfig::inject_*): extra virtual run time for the configured task's jobs.
+  void maybe_inject(rt::TaskContext& ctx);
   CameraPose camera_pose(const DroneEstimate& e) const;
   // A new segment of the style file: its initial action (where the style file knows it), a fresh
   // live self-check.
@@ -256,6 +257,7 @@ class FilmApp final : public rt::App {
   VisionOutput control_vision_{};
   std::uint64_t control_vision_version_ = 0;
   rt::TimeNs last_vision_commit_ns_ = -1;
+  std::uint32_t vision_late_streak_ = 0;   // vision jobs in a row committed after their deadline
   std::uint32_t consecutive_vision_misses_ = 0;
   bool have_home_ = false;
   double home_lat_rad_ = 0.0, home_lon_rad_ = 0.0;

@@ -34,7 +34,8 @@ const char* to_string(LinkPhase p);
 
 struct LinkSnapshot {
   LinkPhase phase = LinkPhase::kActivating;
-  hal::dji::Telemetry telemetry{};  // latest value of each item
+  hal::dji::Telemetry telemetry{};  // latest value of each item (telemetry.present: the newest push's items)
+  std::uint16_t seen_items = 0;      // every item any push carried so far (telemetry_bit::*)
   bool have_telemetry = false;
   rt::TimeNs last_telemetry_ns = 0;  // release time of the link job that decoded the newest push
   bool link_up = false;

@@ -63,6 +63,7 @@ void DjiLinkTask::latch(rt::TaskContext&) { app_->link_command_ = app_->control_
 
 void DjiLinkTask::run(rt::TaskContext& ctx) {
   FilmApp& a = *app_;
+  a.maybe_inject(ctx);
   a.dji_stream_.bind(&ctx);
   const std::uint64_t now_us = static_cast<std::uint64_t>(ctx.release_ns / rt::kNsPerUs);
   // The device supervisor reopens a vanished port; its effect reaches the link only through the
@@ -126,6 +127,7 @@ void DjiLinkTask::run(rt::TaskContext& ctx) {
   }
   if (a.dji_.stats().telemetry_in != telemetry_before) {
     l.telemetry = a.dji_.telemetry();
+    l.seen_items = static_cast<std::uint16_t>(l.seen_items | l.telemetry.present);
     l.have_telemetry = true;
     l.last_telemetry_ns = ctx.release_ns;
     l.telemetry_pushes += static_cast<std::uint32_t>(a.dji_.stats().telemetry_in - telemetry_before);
@@ -219,6 +221,7 @@ void DjiLinkTask::commit(rt::TaskContext&) {
 
 void CanLinkTask::run(rt::TaskContext& ctx) {
   FilmApp& a = *app_;
+  a.maybe_inject(ctx);
   a.can_.bind(&ctx);
   RangeSnapshot& r = a.range_;
   // Bounded by what the bus can carry in one tick (boards: work::kCanLink = 133 frames).

@@ -42,7 +42,7 @@ void CameraFrameTask::latch(rt::TaskContext&) { app_->vision_estimate_ = app_->e
 
 void CameraFrameTask::run(rt::TaskContext& ctx) {
   FilmApp& a = *app_;
-  a.maybe_inject(ctx, 5, ctx.job);
+  a.maybe_inject(ctx);
   a.camera_.bind(&ctx);
   a.features_fresh_ = false;
   hal::camera::FrameInfo info;
@@ -66,6 +66,7 @@ void CameraFrameTask::run(rt::TaskContext& ctx) {
 
 void SubjectTrackTask::run(rt::TaskContext& ctx) {
   FilmApp& a = *app_;
+  a.maybe_inject(ctx);
   a.have_detection_ = false;
   a.detector_sees_none_ = false;
   a.subject_started_this_frame_ = false;
@@ -119,6 +120,7 @@ void SubjectTrackTask::run(rt::TaskContext& ctx) {
 
 void KltMotionFieldTask::run(rt::TaskContext& ctx) {
   FilmApp& a = *app_;
+  a.maybe_inject(ctx);
   if (!a.frame_ok_ || !a.front_.started() || a.subject_started_this_frame_) return;
   if (a.front_.track_background(kFrameDtS, a.orient_sin_, a.orient_cos_, a.features_) != FrontEndStatus::kOk) return;
   a.features_fresh_ = true;
@@ -133,6 +135,7 @@ void KltMotionFieldTask::run(rt::TaskContext& ctx) {
 
 void SnippetEmbedTask::run(rt::TaskContext& ctx) {
   FilmApp& a = *app_;
+  a.maybe_inject(ctx);
   a.new_snippet_ = false;
   if (!a.features_fresh_) return;
   a.fg_ring_.push(a.features_.fg);
@@ -177,7 +180,7 @@ void SnippetEmbedTask::run(rt::TaskContext& ctx) {
 
 void ActionNetworkTask::run(rt::TaskContext& ctx) {
   FilmApp& a = *app_;
-  a.maybe_inject(ctx, 9, ctx.job);
+  a.maybe_inject(ctx);
   if (!a.new_snippet_) return;
   // The current action a_t. The network was trained on the camera's own motion at the snippet's
   // end; in flight the camera's motion is what we commanded, so w and v are the action being
@@ -200,9 +203,9 @@ void ActionNetworkTask::run(rt::TaskContext& ctx) {
   // and the supervisor limits whatever comes of it).
   Action act = sanitize_action(next);
   // The demo's framing bounds the distance the network may ask for: the on-screen height stays
-  // within [3/4, 4/3] of the demo's (an s loop that drifts would otherwise fly off or close in).
+  // within 15 % of the demo's (an s loop that drifts would otherwise fly off or close in).
   const float framing = a.style_.segments[a.vision_.segment].framing_s;
-  if (framing > 0.0f) act.s = clamp_s(act.s, 0.75 * framing, framing / 0.75);
+  if (framing > 0.0f) act.s = clamp_s(act.s, 0.85 * framing, framing / 0.85);
   a.action_ = act;
   a.have_action_ = true;
   ++a.stats_.actions;
@@ -212,6 +215,7 @@ void ActionNetworkTask::run(rt::TaskContext& ctx) {
 
 void CameraMotionTask::run(rt::TaskContext& ctx) {
   FilmApp& a = *app_;
+  a.maybe_inject(ctx);
   VisionOutput& o = a.vision_;
   const DroneEstimate& e = a.vision_estimate_;
   o.frames = a.stats_.frames;

@@ -26,7 +26,7 @@ sim::StyleCheckThresholds flown_thresholds() {
 }
 
 CaptureVerdict judge_capture(const FlightResult& flight, const film::StyleFile& demo,
-                             const sim::StyleCheckThresholds& thresholds) {
+                             const sim::StyleCheckThresholds& thresholds, const std::vector<int>* label_styles) {
   CaptureVerdict v;
   const std::size_t n = std::min(flight.truths.size(), flight.samples.size());
   if (flight.frames.size() < n) throw std::runtime_error("the flight kept no frames to judge (keep_frames)");
@@ -72,8 +72,9 @@ CaptureVerdict judge_capture(const FlightResult& flight, const film::StyleFile& 
         agree += best == sv.demo_style ? 1 : 0;
       }
       sv.agreement = e.curve.empty() ? 0.0 : static_cast<double>(agree) / static_cast<double>(e.curve.size());
+      const int judged = label_styles != nullptr && s < label_styles->size() ? (*label_styles)[s] : sv.demo_style;
       const sim::StyleCheck check =
-          sim::check_style(truths, static_cast<sim::Style>(sv.demo_style), sim::PinholeCamera::zenmuse_x3_640x480(), thresholds);
+          sim::check_style(truths, static_cast<sim::Style>(judged), sim::PinholeCamera::zenmuse_x3_640x480(), thresholds);
       sv.geometric_pass = check.pass;
       sv.geometric_summary = check.summary();
     } else {

@@ -40,8 +40,10 @@ struct CaptureVerdict {
   bool geometric_ok = false;       // every segment passes the geometric judge
 };
 
+// `label_styles` (optional, one per demo segment): judge the flown trajectory geometrically against
+// these (the demo's true styles, in an evaluation) instead of the styles the network read from it.
 CaptureVerdict judge_capture(const FlightResult& flight, const film::StyleFile& demo,
-                             const sim::StyleCheckThresholds& thresholds = {});
+                             const sim::StyleCheckThresholds& thresholds = {}, const std::vector<int>* label_styles = nullptr);
 
 // The thresholds the geometric judge holds a flown trajectory to (tools/imitation/README.md): the
 // generator's tests (sim/stylecheck) are exact for synthetic shots; a flown one has lag, wind and

@@ -272,6 +272,7 @@ FlightResult fly(const FlightSetup& setup) {
   if (setup.seal_allocations) rt::alloc_guard::seal();
   const std::uint64_t allocations0 = rt::alloc_guard::flight_code_allocations_after_seal();
   int next_progress_s = 1;
+  std::uint64_t done_tick = 0;
 
   for (std::uint64_t tick = 0; tick < max_ticks; ++tick) {
     const std::uint64_t now_us = tick * kTickUs;
@@ -376,7 +377,7 @@ FlightResult fly(const FlightSetup& setup) {
         std::fprintf(stderr,
                      "t=%5.2f cam=(%6.2f,%6.2f,%5.2f) yaw=%6.1f pit=%5.1f brg=%6.1f dist=%5.1f | est=(%6.2f,%6.2f,%5.2f) "
                      "yaw=%6.1f pit=%5.1f vis=%d box=(%5.0f,%5.0f,%4.0f,%4.0f) feet=(%6.2f,%6.2f) wp=(%6.2f,%6.2f,%5.2f) "
-                     "wy=%6.1f wpit=%5.1f act w=(%5.2f,%5.2f,%5.2f) v=(%5.2f,%5.2f,%5.2f) s=%4.2f st=%s ph=%d\n",
+                     "wy=%6.1f wpit=%5.1f act w=(%5.2f,%5.2f,%5.2f) v=(%5.2f,%5.2f,%5.2f) s=%4.2f st=%s ph=%d bat=%.0f rc=%d miss=%u present=%x tbat=%u\n",
                      t_s, pose.position_m.x(), pose.position_m.y(), pose.position_m.z(), pose.yaw_rad * 57.3,
                      pose.pitch_rad * 57.3, std::atan2(d.y(), d.x()) * 57.3, std::hypot(d.x(), d.y()), e.position_m.x,
                      e.position_m.y, e.position_m.z, e.yaw_rad * 57.3, e.gimbal_pitch_rad * 57.3, v.subject_visible ? 1 : 0,
@@ -384,7 +385,8 @@ FlightResult fly(const FlightSetup& setup) {
                      app.last_features().box.h, v.subject_feet_m.x, v.subject_feet_m.y, v.waypoint.position_m.x,
                      v.waypoint.position_m.y, v.waypoint.position_m.z, v.waypoint.yaw_rad * 57.3,
                      v.waypoint.gimbal_pitch_rad * 57.3, v.action.w[0], v.action.w[1], v.action.w[2], v.action.v[0],
-                     v.action.v[1], v.action.v[2], v.action.s, film::to_string(app.safety_state()), static_cast<int>(app.link().phase));
+                     v.action.v[1], v.action.v[2], v.action.s, film::to_string(app.safety_state()), static_cast<int>(app.link().phase), e.battery_percent, e.rc_in_f_mode ? 1 : 0, app.control().vision_misses_max,
+                     app.link().telemetry.present, app.link().telemetry.battery_percent);
       }
       const std::size_t seg = v.segment < style.n_segments ? v.segment : style.n_segments - 1;
       r.frame_styles.push_back(static_cast<sim::Style>(style.segments[seg].style));
@@ -398,7 +400,10 @@ FlightResult fly(const FlightSetup& setup) {
       setup.progress(t_s, max_s);
       ++next_progress_s;
     }
-    if (app.link().phase == fa::LinkPhase::kDone) break;
+    // The link is done (authority released or taken away): fly one more second so every group
+    // has seen it (the supervisor's state, the last records), then land the log.
+    if (app.link().phase == fa::LinkPhase::kDone && done_tick == 0) done_tick = tick;
+    if (done_tick != 0 && tick >= done_tick + 100) break;
   }
   r.flight_allocations = rt::alloc_guard::flight_code_allocations_after_seal() - allocations0;
   r.allocation_hooks = rt::alloc_guard::hooks_installed();

@@ -113,7 +113,7 @@ JobResult run_imitation(const DemoInput& demo, const std::vector<std::uint8_t>& 
   r.fly_s = since(t0);
   if (!r.flight.ok) throw std::runtime_error("the flight could not run: " + r.flight.error);
   t0 = std::chrono::steady_clock::now();
-  r.verdict = judge_capture(r.flight, demo.style.file, flown_thresholds());
+  r.verdict = judge_capture(r.flight, demo.style.file, flown_thresholds(), o.label_styles.empty() ? nullptr : &o.label_styles);
   r.judge_s = since(t0);
   t0 = std::chrono::steady_clock::now();
   if (o.progress) o.progress("replaying the flight log", 0, 0);

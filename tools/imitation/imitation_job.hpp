@@ -27,6 +27,7 @@ struct JobOptions {
   std::uint64_t scene_seed = 1;
   double framing_gain = 0.5;
   std::function<void(const char* phase, double t_s, double total_s)> progress;
+  std::vector<int> label_styles;  // evaluation: the demo's true segment styles for the geometric judge
 };
 
 struct JobResult {

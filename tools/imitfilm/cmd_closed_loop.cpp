@@ -34,6 +34,7 @@ constexpr cli::OptionSpec kOptions[] = {
     {"mixed", cli::OptionKind::kValue, "mixed demos of 2-3 segments (default 5)"},
     {"out", cli::OptionKind::kValue, "folder for the demos, logs and the report (default imitfilm-closed-loop)"},
     {"duration", cli::OptionKind::kValue, "single-style demo length in seconds (default 20)"},
+    {"framing-gain", cli::OptionKind::kValue, "the flights' framing assist gain, 0..1 (default 0.5)"},
 };
 constexpr std::size_t kNumOptions = sizeof kOptions / sizeof kOptions[0];
 
@@ -53,7 +54,7 @@ bool make_dir(const std::string& p) { return mkdir(p.c_str(), 0755) == 0 || errn
 const char* style_text(int s) { return film::to_string(static_cast<film::Style>(s)); }
 
 FlightRow fly_one(const std::optional<sim::Style>& style, std::uint64_t demo_seed, std::uint64_t scene_seed, double duration,
-                  const std::string& dir) {
+                  const std::string& dir, double framing_gain) {
   FlightRow row;
   row.demo_style = style ? sim::to_string(*style) : "mixed";
   row.demo_seed = demo_seed;
@@ -86,6 +87,8 @@ FlightRow fly_one(const std::optional<sim::Style>& style, std::uint64_t demo_see
     imitation::JobOptions o;
     o.out_dir = dir;
     o.scene_seed = scene_seed;
+    o.framing_gain = framing_gain;
+    if (demo.style.file.n_segments == true_styles.size()) o.label_styles = true_styles;
     const imitation::JobResult r = imitation::run_imitation(
         demo, imitation::style_file_bytes(demo.style.file), o, "closed loop: " + demo.description);
     row.segments = r.verdict.segments;
@@ -123,6 +126,14 @@ int run(int argc, char** argv) {
     }
     duration = d[0];
   }
+  double gain = 0.5;
+  if (args.has("framing-gain")) {
+    double g[1];
+    if (cli::parse_double_list(args.value("framing-gain"), g, 1) != 1 || !(g[0] >= 0.0 && g[0] <= 1.0)) {
+      return fail(cli::kExitUsage, cmd, "--framing-gain wants a number in 0..1");
+    }
+    gain = g[0];
+  }
   std::vector<sim::Style> styles;
   const std::string list = args.value_or("styles", "fly-by,fly-through,follow,orbiting,super-dolly");
   for (std::size_t p = 0; p <= list.size();) {
@@ -144,7 +155,7 @@ int run(int argc, char** argv) {
     for (long long k = 0; k < scenes; ++k) {
       const std::uint64_t demo_seed = 100 + static_cast<std::uint64_t>(k), scene_seed = 1000 + static_cast<std::uint64_t>(k);
       const std::string dir = out + "/" + sim::to_string(st) + "_" + std::to_string(k);
-      rows.push_back(fly_one(st, demo_seed, scene_seed, duration, dir));
+      rows.push_back(fly_one(st, demo_seed, scene_seed, duration, dir, gain));
       const FlightRow& r = rows.back();
       if (!args.json()) {
         std::fprintf(stderr, "  %-12s demo %3llu scene %4llu: %s, geometric %s%s%s (%.1f s)\n", r.demo_style.c_str(),
@@ -156,7 +167,7 @@ int run(int argc, char** argv) {
   }
   for (long long k = 0; k < mixed; ++k) {
     const std::uint64_t demo_seed = 500 + static_cast<std::uint64_t>(k), scene_seed = 2000 + static_cast<std::uint64_t>(k);
-    rows.push_back(fly_one(std::nullopt, demo_seed, scene_seed, 36.0, out + "/mixed_" + std::to_string(k)));
+    rows.push_back(fly_one(std::nullopt, demo_seed, scene_seed, 36.0, out + "/mixed_" + std::to_string(k), gain));
     const FlightRow& r = rows.back();
     if (!args.json()) {
       std::fprintf(stderr, "  mixed        demo %3llu scene %4llu: %zu segments%s%s (%.1f s)\n",

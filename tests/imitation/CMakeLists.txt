@@ -1,0 +1,26 @@
+# Closed-loop imitation tests (tests/imitation/README.md): the safety fault matrix, replay, the
+# 60 s no-allocation flight and `imitfilm imitate`'s bad input. Host only: they fly the simulator.
+if(IMITFILM_HOST_TOOLS AND NOT CMAKE_CROSSCOMPILING AND TARGET imitfilm_imitation)
+  add_library(imitfilm_imitation_test_fixture STATIC flight_fixture.cpp)
+  imitfilm_host_code(imitfilm_imitation_test_fixture)
+  target_link_libraries(imitfilm_imitation_test_fixture PUBLIC imitfilm_imitation imitfilm_sim_dataset imitfilm_rt)
+
+  # IMT-001..IMT-014: one short flight per fault condition of DESIGN.md section 7, and a replay.
+  imitfilm_add_gtest(imitation_fault_tests
+    SOURCES fault_matrix_test.cpp
+    LIBS imitfilm_imitation_test_fixture)
+
+  # IMT-020..IMT-022: 60 s simulated, sealed; the allocation hooks replace malloc/new for the
+  # whole binary, so it is a binary of its own.
+  imitfilm_add_gtest(imitation_alloc_tests
+    SOURCES flight_alloc_test.cpp $<TARGET_OBJECTS:imitfilm_alloc_hooks>
+    LIBS imitfilm_imitation_test_fixture
+    LABELS slow)
+
+  # IMT-030..IMT-036: bad input to `imitfilm imitate`: a clear error, never a flight.
+  if(TARGET imitfilm)
+    add_test(NAME imitation_cli_bad_input
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_imitate_bad_input_test.sh $<TARGET_FILE:imitfilm>
+                     ${CMAKE_CURRENT_BINARY_DIR}/cli_work)
+  endif()
+endif()
