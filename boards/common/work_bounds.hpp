@@ -140,16 +140,34 @@ struct TaskDef {
 // Host costs per unit. "measured": `imitfilm-budget-sheet` on the build machine (AMD EPYC, 2 vCPUs,
 // virtualised, shared with other builds), thread CPU time, median of 31 repetitions, SSE4.1 paths
 // (128-bit, as NEON), then rounded up; the sheet prints today's measurement next to them and flags
-// a task whose measurement exceeds its documented cost. "assumed": the task's code does not exist yet.
+// a task whose measurement exceeds its documented cost. The sub-microsecond tasks (control, camera
+// motion, health) are timed over 256-4096 consecutive jobs per repetition and divided (see
+// boards/tools/probe.cpp). "assumed": the task's code does not exist yet (no task is, today).
 namespace host_cost_ps {
 // measured 4.6 ns/byte (StreamParser on 455 B of frames, 2.1 us, timer overhead included); the
 // rest is headroom for the read() and write() system calls of a tick (assumed <= 10 us each),
 // which the byte count does not see.
 inline constexpr std::uint64_t kDjiByte = 50'000;
-inline constexpr std::uint64_t kCanFrame = 2'000'000;      // assumed: one recv()/send() syscall + DroneCAN decode, 2 us
-inline constexpr std::uint64_t kFloatMac = 1'000;          // assumed: 1 ns per scalar float multiply-add (small matrices)
-inline constexpr std::uint64_t kSafetyCheck = 100'000;     // assumed: 100 ns per limit check
-inline constexpr std::uint64_t kCommand = 20'000'000;      // assumed: 20 us to build, CRC and queue one DJI frame
+// measured 1.32-1.40 us per frame (133 RangeMeasurement frames, 44 three-frame transfers: one
+// read() system call per frame from a pipe standing in for SocketCAN's recvmsg(), plus
+// dronecan::Reassembler::accept and decode; 176-187 us a job); the system call is about 1.2 us of
+// it, reassembly and decode about 0.1 us. 1.45x headroom for the CAN stack and the timestamp cmsg.
+inline constexpr std::uint64_t kCanFrame = 2'000'000;
+// measured 0.96-1.1 ns per unit: StateEstimateTask::run's arithmetic on a full telemetry snapshot
+// (ENU fix with rt::det::cos, enu_yaw_from_dji_quaternion, frame changes, copies) took 62-70 ns a
+// job, which the task counts as 64 units (kEstimateMacs). Rounded up 2x.
+inline constexpr std::uint64_t kEstimateUnit = 2'000;
+// measured 3.3-6.0 ns per command: film::track_waypoint, 7-12 ns a job of 2 units (the DJI frames
+// are built, CRC'd and queued by dji_link, whose bytes are its own work). Rounded up to 10 ns.
+inline constexpr std::uint64_t kCommand = 10'000;
+// measured 10.4-11.4 ns per check: film::SafetySupervisor::step with the speed, vertical and yaw
+// limits acting, plus the 28-byte state record emitted into a flight-log ring: 167-182 ns a job of
+// 16 checks. Rounded up to 20 ns.
+inline constexpr std::uint64_t kSafetyCheck = 20'000;
+// measured 0.49 ns per unit: localise_subject, SubjectKalman::update and predict,
+// OrientationEstimator::update, plan_next_waypoint and the vision record emitted, 831-850 ns a job
+// of 2 x 864 units. Rounded up 2x.
+inline constexpr std::uint64_t kCameraMotionMac = 1'000;
 // measured 0.82 ns/pixel (YUYV->luma + pyramid with derivatives, 585-597 us); V4L2 dequeue not included.
 inline constexpr std::uint64_t kFramePixel = 2'000;
 // measured 4.9-5.2 us per point track in TrackManager::step (2046 point tracks: 1023 tracks fwd+bwd,
@@ -159,23 +177,25 @@ inline constexpr std::uint64_t kFramePixel = 2'000;
 inline constexpr std::uint64_t kPointTrack = 8'000'000;
 // measured 0.11 ns per MAC (qnn::Lstm, gates included: 46 us) and 0.09 ns (qnn::FullyConnected: 3.4 us).
 inline constexpr std::uint64_t kInt8Mac = 250;
-inline constexpr std::uint64_t kHealthRecord = 1'000'000;  // assumed: 1 us per statistics record
+// measured 215-237 ns per record: HealthTask::run's 48-byte statistics record packed from the LET
+// snapshots and emitted into a flight-log ring (one record a job). Rounded up to 0.5 us.
+inline constexpr std::uint64_t kHealthRecord = 500'000;
 }  // namespace host_cost_ps
 
 inline constexpr TaskDef kTaskDefs[] = {
     // name               group     work bound               unit           host ps/unit                   source
     {"dji_link",          kLink,    work::kDjiLink,          "bytes",       host_cost_ps::kDjiByte,          CostSource::kMeasured},
-    {"can_link",          kLink,    work::kCanLink,          "CAN frames",  host_cost_ps::kCanFrame,         CostSource::kAssumed},
-    {"state_estimate",    kControl, work::kStateEstimate,    "MACs",        host_cost_ps::kFloatMac,         CostSource::kAssumed},
-    {"tracking_control",  kControl, work::kTrackingControl,  "commands",    host_cost_ps::kCommand,          CostSource::kAssumed},
-    {"safety_supervisor", kControl, work::kSafetySupervisor, "checks",      host_cost_ps::kSafetyCheck,      CostSource::kAssumed},
+    {"can_link",          kLink,    work::kCanLink,          "CAN frames",  host_cost_ps::kCanFrame,         CostSource::kMeasured},
+    {"state_estimate",    kControl, work::kStateEstimate,    "MACs",        host_cost_ps::kEstimateUnit,     CostSource::kMeasured},
+    {"tracking_control",  kControl, work::kTrackingControl,  "commands",    host_cost_ps::kCommand,          CostSource::kMeasured},
+    {"safety_supervisor", kControl, work::kSafetySupervisor, "checks",      host_cost_ps::kSafetyCheck,      CostSource::kMeasured},
     {"camera_frame",      kVision,  work::kCameraFrame,      "pixels",      host_cost_ps::kFramePixel,       CostSource::kMeasured},
     {"subject_track",     kVision,  work::kSubjectTrack,     "point tracks", host_cost_ps::kPointTrack,       CostSource::kMeasured},
     {"klt_motion_field",  kVision,  work::kKltMotionField,   "point tracks", host_cost_ps::kPointTrack,      CostSource::kMeasured},
     {"snippet_embed",     kVision,  work::kSnippetEmbed,     "int8 MACs",   host_cost_ps::kInt8Mac,          CostSource::kMeasured},
     {"action_network",    kVision,  work::kActionNetwork,    "int8 MACs",   host_cost_ps::kInt8Mac,          CostSource::kMeasured},
-    {"camera_motion",     kVision,  work::kCameraMotion,     "MACs",        host_cost_ps::kFloatMac,         CostSource::kAssumed},
-    {"health",            kHealth,  work::kHealth,           "records",     host_cost_ps::kHealthRecord,     CostSource::kAssumed},
+    {"camera_motion",     kVision,  work::kCameraMotion,     "MACs",        host_cost_ps::kCameraMotionMac,  CostSource::kMeasured},
+    {"health",            kHealth,  work::kHealth,           "records",     host_cost_ps::kHealthRecord,     CostSource::kMeasured},
 };
 inline constexpr std::size_t kTaskCount = sizeof(kTaskDefs) / sizeof(kTaskDefs[0]);
 

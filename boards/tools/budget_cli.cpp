@@ -1,6 +1,7 @@
-// imitfilm-budget-sheet: prints the budget sheet of every board (boards/README.md, BRD-031) and
-// exits non-zero when a board's schedule is not schedulable (or, with --strict, when a task measured
-// here costs more than its documented host cost).
+// The budget sheet command (boards/README.md, BRD-031), shared by imitfilm-budget-sheet and
+// `imitfilm-flight budget` (which measures on the board itself): prints the budget sheet of every
+// board and exits non-zero when a board's schedule is not schedulable (or, with --strict, when a
+// task measured here costs more than its documented host cost).
 //
 //   imitfilm-budget-sheet [--board tx2-m100|host-sim|all] [--reps N] [--no-measure] [--strict]
 
@@ -10,6 +11,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+
+#include "boards/tools/budget_cli.hpp"
 
 #include "boards/common/work_bounds.hpp"
 #include "boards/host-sim/board.hpp"
@@ -53,7 +56,7 @@ void describe_machine(char* out, std::size_t size) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+int imitfilm::boards::run_budget_sheet(int argc, char** argv) {
   const char* board = "all";
   int reps = 31;
   bool measure = true;

@@ -58,8 +58,8 @@ TEST(BudgetSheet, ReportsAnUnschedulableTable) {
   EXPECT_NE(s.find("vision"), std::string::npos);
 }
 
-// BRD-030: the probes run the real kernels on inputs that reach the work bounds; tasks without
-// code are not measured.
+// BRD-030: the probes run the real kernels on inputs that reach the work bounds, and every task of
+// the table has a probe (none is "not measured").
 TEST(BudgetSheet, ProbesMeasureTheRealKernelsAtTheirBounds) {
   const b::probe::Measurement klt = b::probe::measure(b::kKltMotionFieldTask, 1);
   ASSERT_TRUE(klt.measured) << klt.what;
@@ -67,16 +67,47 @@ TEST(BudgetSheet, ProbesMeasureTheRealKernelsAtTheirBounds) {
   EXPECT_GE(klt.work_done, 2000u);
   EXPECT_LE(klt.work_done, b::work::kKltMotionField);
   EXPECT_GT(klt.median_us, 0.0);
-  for (std::size_t t : {b::kDjiLinkTask, b::kCameraFrameTask, b::kSubjectTrackTask, b::kSnippetEmbedTask,
-                        b::kActionNetworkTask}) {
+  for (std::size_t t = 0; t < b::kTaskCount; ++t) {
     const b::probe::Measurement m = b::probe::measure(t, 1);
     EXPECT_TRUE(m.measured) << b::kTaskDefs[t].name << ": " << m.what;
-    EXPECT_GT(m.work_done, 0u) << b::kTaskDefs[t].name;
+    EXPECT_GT(m.work_done, 0u) << b::kTaskDefs[t].name << ": " << m.what;
     EXPECT_LE(m.work_done, b::kTaskDefs[t].work_bound) << b::kTaskDefs[t].name;
+    EXPECT_GT(m.median_us, 0.0) << b::kTaskDefs[t].name;
+    EXPECT_EQ(std::string(m.what).find("not measured"), std::string::npos) << b::kTaskDefs[t].name;
   }
-  const b::probe::Measurement none = b::probe::measure(b::kStateEstimateTask, 1);
-  EXPECT_FALSE(none.measured);
-  EXPECT_NE(std::string(none.what).find("not measured"), std::string::npos);
+}
+
+// BRD-030: the film/app task probes do one job's work as the task counts it in add_work()
+// (film/app/*.cpp): can_link one unit per frame up to the bus bound, state_estimate 64,
+// tracking_control 2, safety_supervisor 16, camera_motion 2 x 864 with the filter initialised,
+// health one record.
+TEST(BudgetSheet, FilmTaskProbesCountWorkAsTheTasksDo) {
+  const struct {
+    std::size_t task;
+    std::uint32_t units;
+  } expect[] = {{b::kCanLinkTask, b::work::kCanLink},   {b::kStateEstimateTask, 64},
+                {b::kTrackingControlTask, 2},          {b::kSafetySupervisorTask, b::work::kSafetyChecks},
+                {b::kCameraMotionTask, b::work::kCameraMotion}, {b::kHealthTask, 1}};
+  for (const auto& e : expect) {
+    const b::probe::Measurement m = b::probe::measure(e.task, 3);
+    ASSERT_TRUE(m.measured) << b::kTaskDefs[e.task].name << ": " << m.what;
+    EXPECT_EQ(m.work_done, e.units) << b::kTaskDefs[e.task].name << ": " << m.what;
+    EXPECT_GE(m.max_us, m.median_us) << b::kTaskDefs[e.task].name;
+  }
+}
+
+// BRD-030: with every probe's measurement the sheet has no "not measured" line, and every task's
+// documented host cost is a measured one.
+TEST(BudgetSheet, EveryTaskIsMeasured) {
+  static b::probe::Measurement m[b::kTaskCount];
+  for (std::size_t t = 0; t < b::kTaskCount; ++t) m[t] = b::probe::measure(t, 1);
+  bool ok = false;
+  const std::string s = print_to_string(b::tx2_m100::info(), m, ok);
+  EXPECT_TRUE(ok);
+  EXPECT_EQ(s.find("not measured"), std::string::npos) << s;
+  for (std::size_t t = 0; t < b::kTaskCount; ++t) {
+    EXPECT_EQ(b::kTaskDefs[t].cost_source, b::CostSource::kMeasured) << b::kTaskDefs[t].name;
+  }
 }
 
 }  // namespace

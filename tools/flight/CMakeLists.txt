@@ -11,7 +11,7 @@ endif()
 add_executable(imitfilm-flight main.cpp mission.cpp $<TARGET_OBJECTS:imitfilm_flight_alloc_hooks>)
 imitfilm_flight_core(imitfilm-flight)
 target_link_libraries(imitfilm-flight PRIVATE imitfilm_cli imitfilm_rt imitfilm_rt_synthetic imitfilm_film_app
-                      imitfilm_board_host_sim imitfilm_board_tx2_m100 imitfilm_hal_camera imitfilm_hal_can imitfilm_hal_serial)
+                      imitfilm_board_host_sim imitfilm_board_tx2_m100 imitfilm_budget_sheet imitfilm_hal_camera imitfilm_hal_can imitfilm_hal_serial)
 if(CMAKE_CROSSCOMPILING)
   target_link_options(imitfilm-flight PRIVATE -static)
 endif()
