@@ -202,10 +202,16 @@ void ActionNetworkTask::run(rt::TaskContext& ctx) {
   // A network output is an input like any other: sanitised before use (the planner clamps again,
   // and the supervisor limits whatever comes of it).
   Action act = sanitize_action(next);
-  // The demo's framing bounds the distance the network may ask for: the on-screen height stays
-  // within 15 % of the demo's (an s loop that drifts would otherwise fly off or close in).
-  const float framing = a.style_.segments[a.vision_.segment].framing_s;
-  if (framing > 0.0f) act.s = clamp_s(act.s, 0.85 * framing, framing / 0.85);
+  // The demo's framing bounds the distance the network may ask for (an s loop that drifts would
+  // otherwise fly off or close in): the on-screen height stays within the range the demo's subject
+  // took (10th..90th percentile, widened by 15 %), or within 15 % of its median where the style
+  // file has no range.
+  const StyleSegment& seg = a.style_.segments[a.vision_.segment];
+  if (seg.framing_range[1] > 0.0f) {
+    act.s = clamp_s(act.s, 0.85 * seg.framing_range[0], seg.framing_range[1] / 0.85);
+  } else if (seg.framing_s > 0.0f) {
+    act.s = clamp_s(act.s, 0.85 * seg.framing_s, seg.framing_s / 0.85);
+  }
   a.action_ = act;
   a.have_action_ = true;
   ++a.stats_.actions;

@@ -26,6 +26,9 @@ bool finite_nonneg(float f) { return f == f && f >= 0.0f && f < 1e9f; }
 // The framing and the initial action: finite and within what a camera can do.
 static bool valid_extras(const StyleSegment& s) {
   if (!(s.framing_s >= 0.0f && s.framing_s <= 1.0f)) return false;
+  if (!(s.framing_range[0] >= 0.0f && s.framing_range[0] <= s.framing_range[1] && s.framing_range[1] <= 1.0f)) {
+    return false;
+  }
   for (float o : s.start_orient) {
     if (!(o >= -1.0f && o <= 1.0f)) return false;
   }
@@ -78,6 +81,8 @@ StyleFileStatus encode_style_file(const StyleFile& f, std::uint8_t* out, std::si
     for (int k = 0; k < 7; ++k) put_f32(p + 132 + 4 * k, s.has_initial_action ? s.initial_action[k] : 0.0f);
     put_f32(p + 160, s.start_orient[0]);
     put_f32(p + 164, s.start_orient[1]);
+    put_f32(p + 168, s.framing_range[0]);
+    put_f32(p + 172, s.framing_range[1]);
   }
   rt::put_u32(out + n - 4, rt::crc32(out, n - 4));
   size = n;
@@ -114,6 +119,8 @@ StyleFileStatus decode_style_file(const std::uint8_t* data, std::size_t size, St
     for (int k = 0; k < 7; ++k) s.initial_action[k] = get_f32(p + 132 + 4 * k);
     s.start_orient[0] = get_f32(p + 160);
     s.start_orient[1] = get_f32(p + 164);
+    s.framing_range[0] = get_f32(p + 168);
+    s.framing_range[1] = get_f32(p + 172);
     if (!valid_extras(s)) return StyleFileStatus::kBadValue;
   }
   f = tmp;

@@ -10,12 +10,14 @@
 //   8  u16    format version (kStyleFileVersion)
 //  10  u16    segment count (1..kMaxSegments)
 //  12  u64    model digest (the training-data digest of the blob that computed the features)
-//  20  per segment (kSegmentBytes = 168): u8 style (0..4), u8 flags (bit 0: initial action known),
+//  20  per segment (kSegmentBytes = 176): u8 style (0..4), u8 flags (bit 0: initial action known),
 //      u8 reserved[2], f32 start_s, f32 duration_s, f32 probability[5], i8 v[96], f32 framing_s (the
 //      demo's median subject height / image height, 0 when unknown), f32 initial_action[7] (the demo
 //      camera's action a = (w, v, s) at the segment's first snippet, when known: see README),
 //      f32 start_orient[2] (sin, cos of the subject's orientation relative to the camera over the
-//      segment's first snippet: how the demo starts framing the subject; (0, 0) when unknown)
+//      segment's first snippet: how the demo starts framing the subject; (0, 0) when unknown),
+//      f32 framing_range[2] (10th and 90th percentile of the demo's on-screen subject height over the
+//      segment: the range of distances its style uses; (0, 0) when unknown)
 // Version 1 (128-byte segments without framing and initial action) is refused: make the file again.
 //  end u32    CRC-32 of all bytes before it
 
@@ -28,7 +30,7 @@ inline constexpr std::uint16_t kStyleFileVersion = 2;
 inline constexpr std::size_t kMaxSegments = 16;
 inline constexpr std::size_t kStyleFeatureDim = 96;
 inline constexpr std::size_t kStyleFileHeaderBytes = 20;
-inline constexpr std::size_t kSegmentBytes = 168;
+inline constexpr std::size_t kSegmentBytes = 176;
 inline constexpr std::size_t kMaxStyleFileBytes = kStyleFileHeaderBytes + kMaxSegments * kSegmentBytes + 4;
 
 struct StyleSegment {
@@ -41,6 +43,7 @@ struct StyleSegment {
   bool has_initial_action = false;
   float initial_action[7] = {};        // w (rad/s, heading frame), v (direction), s
   float start_orient[2] = {};          // (sin, cos) of phi at the segment's start; (0, 0): unknown
+  float framing_range[2] = {};         // 10th / 90th percentile of the subject's height / image height
 };
 
 struct StyleFile {

@@ -29,6 +29,8 @@ StyleFile sample() {
     for (int k = 0; k < 7; ++k) s.initial_action[k] = s.has_initial_action ? a[k] : 0.0f;
     s.start_orient[0] = 0.6f;
     s.start_orient[1] = -0.8f;
+    s.framing_range[0] = 0.1f;
+    s.framing_range[1] = 0.35f;
   }
   return f;
 }
@@ -52,6 +54,8 @@ TEST(StyleFile, STY001_RoundTrip) {
   EXPECT_FLOAT_EQ(g.segments[1].initial_action[2], 0.3f);
   EXPECT_FLOAT_EQ(g.segments[1].initial_action[6], 0.25f);
   EXPECT_FLOAT_EQ(g.segments[1].start_orient[1], -0.8f);
+  EXPECT_FLOAT_EQ(g.segments[1].framing_range[0], 0.1f);
+  EXPECT_FLOAT_EQ(g.segments[1].framing_range[1], 0.35f);
 }
 
 TEST(StyleFile, STY002_DamagedFilesAreRefusedByName) {
@@ -98,6 +102,9 @@ TEST(StyleFile, STY003_TheWriterRefusesNonsense) {
   EXPECT_EQ(encode_style_file(f, buf.data(), buf.size(), n), StyleFileStatus::kBadValue);
   f = sample();
   f.segments[1].initial_action[4] = 3.0f;  // a direction longer than 1.5
+  EXPECT_EQ(encode_style_file(f, buf.data(), buf.size(), n), StyleFileStatus::kBadValue);
+  f = sample();
+  f.segments[0].framing_range[0] = 0.5f;  // a range whose low end is above its high end
   EXPECT_EQ(encode_style_file(f, buf.data(), buf.size(), n), StyleFileStatus::kBadValue);
   f = sample();
   f.segments[0].start_orient[0] = NAN;

@@ -116,6 +116,9 @@ StyleExtraction classify_features(const std::vector<float>& fg, const std::vecto
     if (!hs.empty()) {
       std::nth_element(hs.begin(), hs.begin() + static_cast<long>(hs.size() / 2), hs.end());
       out.framing_s = std::min(1.0f, hs[hs.size() / 2]);
+      std::sort(hs.begin(), hs.end());
+      out.framing_range[0] = std::min(1.0f, hs[hs.size() / 10]);
+      out.framing_range[1] = std::min(1.0f, hs[(hs.size() * 9) / 10]);
     }
     // How the demo starts framing the subject: its mean orientation over the first snippet.
     double os = 0.0, oc = 0.0;
