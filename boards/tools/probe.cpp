@@ -544,14 +544,13 @@ Measurement measure_can_link(int reps) {
   return m;
 }
 
-// state_estimate: StateEstimateTask::run's arithmetic on a telemetry snapshot with every item
-// present (lat/lon -> local ENU with rt::det::cos, the quaternion's ENU yaw via
-// film::app::enu_yaw_from_dji_quaternion, the velocity and rate frame changes, the field copies).
+// state_estimate: film::app::update_estimate (the task's own step) on telemetry snapshots with every
+// item present (lat/lon -> local ENU, the quaternion's ENU yaw, the frame changes, the field copies).
 // The task counts kEstimateMacs = 64 units per job.
 constexpr std::uint32_t kEstimateUnitsPerJob = 64;
 Measurement measure_state_estimate(int reps) {
   Measurement m;
-  m.what = "StateEstimateTask::run arithmetic re-stated (ENU fix, enu_yaw_from_dji_quaternion, copies); 64 units/job";
+  m.what = "film::app::update_estimate, StateEstimateTask's step (ENU fix, quaternion yaw, copies); 64 units/job";
   m.path = "scalar";
   constexpr std::size_t kSamples = 64;
   static std::array<fa::LinkSnapshot, kSamples> links{};
@@ -579,43 +578,9 @@ Measurement measure_state_estimate(int reps) {
   range.valid = true;
   range.range_m = 5.0f;
   static fa::DroneEstimate e;
-  static bool have_home = false;
-  static double home_lat = 0, home_lon = 0;
-  constexpr double kEarthRadiusM = 6378137.0;
-  constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
-  time_batches(reps, kInnerEstimate, m, [] { have_home = false; },
-               [&](int k) {
-                 const fa::LinkSnapshot& l = links[static_cast<std::size_t>(k) % kSamples];
-                 const hal::dji::Telemetry& t = l.telemetry;
-                 const std::uint16_t seen = l.seen_items;
-                 if (l.have_telemetry && (seen & hal::dji::telemetry_bit::kPosition) != 0 && film::finite(t.latitude_rad) &&
-                     film::finite(t.longitude_rad) && t.latitude_rad > -1.6 && t.latitude_rad < 1.6) {
-                   if (!have_home) {
-                     have_home = true;
-                     home_lat = t.latitude_rad;
-                     home_lon = t.longitude_rad;
-                   }
-                   const double north = (t.latitude_rad - home_lat) * kEarthRadiusM;
-                   const double east = (t.longitude_rad - home_lon) * kEarthRadiusM * rt::det::cos(home_lat);
-                   e.position_m = film::Vec3{east, north, static_cast<double>(t.height_m)};
-                   e.valid = film::finite(e.position_m);
-                 }
-                 if ((seen & hal::dji::telemetry_bit::kVelocity) != 0) {
-                   e.velocity_m_s = film::Vec3{t.velocity_m_s.y, t.velocity_m_s.x, t.velocity_m_s.z};
-                 }
-                 if ((seen & hal::dji::telemetry_bit::kQuaternion) != 0) {
-                   e.yaw_rad = fa::enu_yaw_from_dji_quaternion(t.q0, t.q1, t.q2, t.q3);
-                 }
-                 if ((seen & hal::dji::telemetry_bit::kAngularRate) != 0) e.yaw_rate_rad_s = -t.angular_rate_rad_s.z;
-                 if ((seen & hal::dji::telemetry_bit::kGimbal) != 0) e.gimbal_pitch_rad = t.gimbal_pitch_deg * kDegToRad;
-                 if ((seen & hal::dji::telemetry_bit::kBattery) != 0) e.battery_percent = t.battery_percent;
-                 if ((seen & hal::dji::telemetry_bit::kRc) != 0) e.rc_in_f_mode = t.rc_mode > 4000;
-                 e.authority_lost = l.authority_lost;
-                 e.flying = l.phase == fa::LinkPhase::kFlying;
-                 e.last_telemetry_ns = l.last_telemetry_ns;
-                 e.range_valid = range.valid;
-                 e.range_m = range.range_m;
-               });
+  static fa::EstimateHome home;
+  time_batches(reps, kInnerEstimate, m, [] { home = fa::EstimateHome{}; },
+               [&](int k) { fa::update_estimate(links[static_cast<std::size_t>(k) % kSamples], range, home, e); });
   m.work_done = e.valid ? kEstimateUnitsPerJob : 0;
   with_ns(m, kStateEstimateTask, m.what);
   return m;
@@ -818,7 +783,7 @@ Measurement measure_camera_motion(int reps) {
 // snapshots and emitted to a flight-log ring; the task counts 1 unit (record) per job.
 Measurement measure_health(int reps) {
   Measurement m;
-  m.what = "HealthTask::run's statistics record packed and emitted to a log ring; 1 unit/job";
+  m.what = "film::app::pack_health_record (HealthTask's record) emitted to a log ring; 1 unit/job";
   m.path = "scalar";
   if (!g_log.open()) {
     m.what = "health: the probe's flight-log ring did not open";
@@ -836,27 +801,8 @@ Measurement measure_health(int reps) {
                  ctx.release_ns = static_cast<rt::TimeNs>(k + 1) * rt::kNsPerS;
                  v.frames = static_cast<std::uint64_t>(4 * k);
                  l.telemetry_pushes = static_cast<std::uint32_t>(100 * k);
-                 std::uint8_t rec[64] = {};
-                 std::size_t n = 0;
-                 auto u32 = [&](std::uint64_t x) {
-                   hal::dji::wire::put_u32(rec + n, static_cast<std::uint32_t>(x > 0xFFFFFFFFu ? 0xFFFFFFFFu : x));
-                   n += 4;
-                 };
-                 rec[n++] = static_cast<std::uint8_t>(l.phase);
-                 rec[n++] = static_cast<std::uint8_t>(c.command.state);
-                 rec[n++] = l.link_up ? 1 : 0;
-                 rec[n++] = v.segment;
-                 u32(v.frames);
-                 u32(v.frames_failed);
-                 u32(v.detections);
-                 u32(v.snippets);
-                 u32(v.actions);
-                 u32(l.setpoints_sent);
-                 u32(v.live_agree);
-                 u32(v.live_total);
-                 u32(c.vision_misses_max);
-                 u32(l.telemetry_pushes);
-                 u32(l.request_timeouts);
+                 std::uint8_t rec[fa::kHealthRecordBytes];
+                 const std::size_t n = fa::pack_health_record(l, v, c, rec);
                  ctx.emit(rt::RecordType::kState, fa::channel::kStateHealth, rec, n);
                  size = n;
                });

@@ -35,25 +35,20 @@ void StateEstimateTask::latch(rt::TaskContext& ctx) {
   }
 }
 
-void StateEstimateTask::run(rt::TaskContext& ctx) {
-  FilmApp& a = *app_;
-  a.maybe_inject(ctx);
-  const LinkSnapshot& l = a.control_link_;
+void update_estimate(const LinkSnapshot& l, const RangeSnapshot& r, EstimateHome& home, DroneEstimate& e) {
   const hal::dji::Telemetry& t = l.telemetry;
   // Items come at different rates (battery and RC at 10 Hz): a field holds the latest value of
   // its item once any push has carried it.
   const std::uint16_t seen = l.seen_items;
-  DroneEstimate& e = a.estimate_;
-  if (a.last_vision_commit_ns_ < 0) a.last_vision_commit_ns_ = ctx.release_ns;  // the flight's first job
   if (l.have_telemetry && (seen & hal::dji::telemetry_bit::kPosition) != 0 && finite(t.latitude_rad) &&
       finite(t.longitude_rad) && t.latitude_rad > -1.6 && t.latitude_rad < 1.6) {
-    if (!a.have_home_) {
-      a.have_home_ = true;
-      a.home_lat_rad_ = t.latitude_rad;
-      a.home_lon_rad_ = t.longitude_rad;
+    if (!home.set) {
+      home.set = true;
+      home.lat_rad = t.latitude_rad;
+      home.lon_rad = t.longitude_rad;
     }
-    const double north = (t.latitude_rad - a.home_lat_rad_) * kEarthRadiusM;
-    const double east = (t.longitude_rad - a.home_lon_rad_) * kEarthRadiusM * rt::det::cos(a.home_lat_rad_);
+    const double north = (t.latitude_rad - home.lat_rad) * kEarthRadiusM;
+    const double east = (t.longitude_rad - home.lon_rad) * kEarthRadiusM * rt::det::cos(home.lat_rad);
     e.position_m = Vec3{east, north, static_cast<double>(t.height_m)};
     e.valid = finite(e.position_m);
   }
@@ -71,8 +66,16 @@ void StateEstimateTask::run(rt::TaskContext& ctx) {
   e.authority_lost = l.authority_lost;
   e.flying = l.phase == LinkPhase::kFlying;
   e.last_telemetry_ns = l.last_telemetry_ns;
-  e.range_valid = a.control_range_.valid;
-  e.range_m = a.control_range_.range_m;
+  e.range_valid = r.valid;
+  e.range_m = r.range_m;
+}
+
+void StateEstimateTask::run(rt::TaskContext& ctx) {
+  FilmApp& a = *app_;
+  a.maybe_inject(ctx);
+  const LinkSnapshot& l = a.control_link_;
+  if (a.last_vision_commit_ns_ < 0) a.last_vision_commit_ns_ = ctx.release_ns;  // the flight's first job
+  update_estimate(l, a.control_range_, a.home_, a.estimate_);
   ctx.add_work(kEstimateMacs);
   // Vision deadlines: a vision job that finished in time is committed at every 250 ms boundary, so
   // the time since the last commit says how many vision deadlines in a row have passed without one.

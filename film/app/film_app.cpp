@@ -99,7 +99,7 @@ void FilmApp::reset_state() {
   last_vision_commit_ns_ = -1;
   vision_late_streak_ = 0;
   consecutive_vision_misses_ = 0;
-  have_home_ = false;
+  home_ = {};
   estimate_ = {};
   wanted_ = {};
   safety_.reset();
@@ -197,22 +197,7 @@ bool FilmApp::configure_for_replay(const std::uint8_t* config, std::size_t size,
   return true;
 }
 
-void HealthTask::latch(rt::TaskContext&) {
-  // Health runs on its own thread on the board: it reads the other groups only through their
-  // LET slots, never their working state.
-  app_->health_link_ = app_->link_slot_.published();
-  app_->health_vision_ = app_->vision_slot_.published();
-  app_->health_control_ = app_->control_slot_.published();
-}
-
-void HealthTask::run(rt::TaskContext& ctx) {
-  FilmApp& a = *app_;
-  a.maybe_inject(ctx);
-  const LinkSnapshot& l = a.health_link_;
-  const VisionOutput& v = a.health_vision_;
-  const ControlOutput& c = a.health_control_;
-  // Once a second: what a person watching the flight wants to know, in the log and compared in replay.
-  std::uint8_t rec[64] = {};
+std::size_t pack_health_record(const LinkSnapshot& l, const VisionOutput& v, const ControlOutput& c, std::uint8_t* rec) {
   std::size_t k = 0;
   auto u32 = [&](std::uint64_t x) {
     hal::dji::wire::put_u32(rec + k, static_cast<std::uint32_t>(x > 0xFFFFFFFFu ? 0xFFFFFFFFu : x));
@@ -233,6 +218,23 @@ void HealthTask::run(rt::TaskContext& ctx) {
   u32(c.vision_misses_max);
   u32(l.telemetry_pushes);
   u32(l.request_timeouts);
+  return k;
+}
+
+void HealthTask::latch(rt::TaskContext&) {
+  // Health runs on its own thread on the board: it reads the other groups only through their
+  // LET slots, never their working state.
+  app_->health_link_ = app_->link_slot_.published();
+  app_->health_vision_ = app_->vision_slot_.published();
+  app_->health_control_ = app_->control_slot_.published();
+}
+
+void HealthTask::run(rt::TaskContext& ctx) {
+  FilmApp& a = *app_;
+  a.maybe_inject(ctx);
+  // Once a second: what a person watching the flight wants to know, in the log and compared in replay.
+  std::uint8_t rec[kHealthRecordBytes];
+  const std::size_t k = pack_health_record(a.health_link_, a.health_vision_, a.health_control_, rec);
   ctx.emit(rt::RecordType::kState, channel::kStateHealth, rec, k);
   ctx.add_work(1);
 }

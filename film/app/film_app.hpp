@@ -95,6 +95,14 @@ struct FilmStats {
   std::uint32_t vision_misses_max = 0;
 };
 
+// The state estimate's step from the link's snapshot (StateEstimateTask; boards/tools/probe times
+// the same function). The first position fix sets the home point.
+struct EstimateHome {
+  bool set = false;
+  double lat_rad = 0.0, lon_rad = 0.0;
+};
+void update_estimate(const LinkSnapshot& l, const RangeSnapshot& r, EstimateHome& home, DroneEstimate& e);
+
 class FilmApp;
 
 // One task with a back pointer to its app; the app owns all state.
@@ -259,8 +267,7 @@ class FilmApp final : public rt::App {
   rt::TimeNs last_vision_commit_ns_ = -1;
   std::uint32_t vision_late_streak_ = 0;   // vision jobs in a row committed after their deadline
   std::uint32_t consecutive_vision_misses_ = 0;
-  bool have_home_ = false;
-  double home_lat_rad_ = 0.0, home_lon_rad_ = 0.0;
+  EstimateHome home_{};
   DroneEstimate estimate_{};
   Setpoint wanted_{};
   TrackingConfig tracking_{};
@@ -330,5 +337,11 @@ class FilmApp final : public rt::App {
 double enu_yaw_from_dji_quaternion(float q0, float q1, float q2, float q3);
 hal::dji::Setpoint to_dji_setpoint(const Setpoint& s);
 hal::dji::GimbalSpeed to_dji_gimbal_speed(double pitch_rate_rad_s);
+
+
+// The health record (HealthTask, log channel kStateHealth): link phase, safety state, link up,
+// segment, then eleven u32 counters. Writes kHealthRecordBytes into `out`; returns that size.
+inline constexpr std::size_t kHealthRecordBytes = 48;
+std::size_t pack_health_record(const LinkSnapshot& l, const VisionOutput& v, const ControlOutput& c, std::uint8_t* out);
 
 }  // namespace imitfilm::film::app
