@@ -43,15 +43,22 @@ Status FullyConnected::configure(const FcParams& p, const FcMemory& mem, Path pa
     }
   }
 
-  // All checks passed: now write the buffers.
+  // All checks passed: now write the buffers. The fused x86 paths store every full group of 8 rows
+  // interleaved (fc_x86_fused.inc): byte (o, i) of group g = o / 8 goes to
+  // g * 8 * stride + (i / 4) * 32 + (o % 8) * 4 + i % 4; the last out % 8 rows stay row-major. The
+  // group occupies the same bytes as its 8 row-major rows, so the buffer size is unchanged.
+  const bool interleave = path == Path::kAvx2 || path == Path::kAvxVnni;
+  const std::size_t interleaved_rows = interleave ? p.out / 8 * 8 : 0;
   for (std::size_t o = 0; o < p.out; ++o) {
-    std::int8_t* row = mem.weights + o * stride;
     std::int32_t row_sum = 0;
-    for (std::size_t i = 0; i < p.in; ++i) {
-      row[i] = p.weights[o * p.in + i];
-      row_sum += row[i];
+    for (std::size_t i = 0; i < stride; ++i) {
+      const std::int8_t v = i < p.in ? p.weights[o * p.in + i] : std::int8_t{0};
+      const std::size_t at = o < interleaved_rows
+                                 ? o / 8 * 8 * stride + i / 4 * 32 + o % 8 * 4 + i % 4
+                                 : o * stride + i;
+      mem.weights[at] = v;
+      row_sum += v;
     }
-    for (std::size_t i = p.in; i < stride; ++i) row[i] = 0;
     const std::int32_t b = p.bias != nullptr ? p.bias[o] : 0;
     // The AVX-VNNI kernel sums W * (x + 128) (kernels_avxvnni.cpp): its bias carries the extra -128 * rowsum.
     const std::int32_t zx = path == Path::kAvxVnni ? p.input_zero_point + 128 : p.input_zero_point;
@@ -60,13 +67,42 @@ Status FullyConnected::configure(const FcParams& p, const FcMemory& mem, Path pa
     mem.left_shift[o] = p.exponent[o] > 0 ? p.exponent[o] : 0;
     mem.right_shift[o] = p.exponent[o] < 0 ? -p.exponent[o] : 0;
   }
-  std::memset(mem.input, 0, stride);
+  std::memset(mem.input, 0, 2 * stride);  // x copy, then |x| (or x XOR 0x80) for the fused paths
 
   const bool is8 = p.output_type == OutputType::kInt8;
   const std::int32_t type_lo = is8 ? -128 : -32768;
   const std::int32_t type_hi = is8 ? 127 : 32767;
   rq_ = detail::Requant{mem.multiplier, mem.left_shift, mem.right_shift, p.output_zero_point,
                         p.relu ? p.output_zero_point : type_lo, type_hi};
+  fused8_ = nullptr;
+  fused16_ = nullptr;
+  fused32_ = nullptr;
+#if defined(IMITFILM_QNN_X86)
+  if (path == Path::kAvx2) {
+    fused8_ = detail::fc_fused_avx2;
+    fused16_ = detail::fc_fused_avx2;
+    fused32_ = detail::fc_fused_avx2;
+  }
+#endif
+#if defined(IMITFILM_QNN_AVXVNNI)
+  if (path == Path::kAvxVnni) {
+    fused8_ = detail::fc_fused_avxvnni;
+    fused16_ = detail::fc_fused_avxvnni;
+    fused32_ = detail::fc_fused_avxvnni;
+  }
+#endif
+  bool any_left_shift = false;
+  for (std::size_t o = 0; o < p.out; ++o) any_left_shift = any_left_shift || mem.left_shift[o] != 0;
+  fused_.w = mem.weights;
+  fused_.bias = mem.bias;
+  fused_.q = rq_;
+  fused_.scratch = mem.input;  // zeroed above; 2 * padded_cols(max_in) bytes
+  fused_.rows = p.out;
+  fused_.stride = stride;
+  fused_.in = p.in;
+  fused_.any_left_shift = any_left_shift;
+  detail::prepare_fused_tail(fused_);
+
   mem_ = mem;
   in_ = p.in;
   out_ = p.out;
@@ -91,7 +127,11 @@ void FullyConnected::compute(const std::int8_t* x) {
 
 Status FullyConnected::run_raw(const std::int8_t* x, const std::int32_t*& out32) {
   if (!configured_) return Status::kNotConfigured;
-  compute(x);
+  if (fused32_ != nullptr) {
+    fused32_(fused_, x, mem_.out32);
+  } else {
+    compute(x);
+  }
   out32 = mem_.out32;
   return Status::kOk;
 }
@@ -99,6 +139,10 @@ Status FullyConnected::run_raw(const std::int8_t* x, const std::int32_t*& out32)
 Status FullyConnected::run(const std::int8_t* x, std::int8_t* y) {
   if (!configured_) return Status::kNotConfigured;
   if (type_ != OutputType::kInt8) return Status::kActivationRange;
+  if (fused8_ != nullptr) {
+    fused8_(fused_, x, y);
+    return Status::kOk;
+  }
   compute(x);
   for (std::size_t o = 0; o < out_; ++o) y[o] = static_cast<std::int8_t>(mem_.out32[o]);
   return Status::kOk;
@@ -107,6 +151,10 @@ Status FullyConnected::run(const std::int8_t* x, std::int8_t* y) {
 Status FullyConnected::run(const std::int8_t* x, std::int16_t* y) {
   if (!configured_) return Status::kNotConfigured;
   if (type_ != OutputType::kInt16) return Status::kActivationRange;
+  if (fused16_ != nullptr) {
+    fused16_(fused_, x, y);
+    return Status::kOk;
+  }
   compute(x);
   for (std::size_t o = 0; o < out_; ++o) y[o] = static_cast<std::int16_t>(mem_.out32[o]);
   return Status::kOk;

@@ -40,7 +40,8 @@ struct FcParams {
 // Non-owning view of the caller's buffers; made by FcBuffers<>::memory().
 struct FcMemory {
   std::int8_t* weights = nullptr;   // max_out * padded_cols(max_in)
-  std::int8_t* input = nullptr;     // padded_cols(max_in): the zero-padded copy of x
+  std::int8_t* input = nullptr;     // 2 * padded_cols(max_in): the zero-padded copy of x, then (fused
+                                    // x86 paths) |x| or x XOR 0x80
   std::int32_t* bias = nullptr;     // max_out each, from here on
   std::int32_t* multiplier = nullptr;
   std::int32_t* left_shift = nullptr;
@@ -57,7 +58,7 @@ struct FcBuffers {
   static_assert(kMaxIn > 0 && kMaxOut > 0 && kMaxIn <= kMaxFcIn, "FC capacity");
   static constexpr std::size_t kStride = padded_cols(kMaxIn);
   alignas(64) std::array<std::int8_t, kMaxOut * kStride> weights{};
-  alignas(64) std::array<std::int8_t, kStride> input{};
+  alignas(64) std::array<std::int8_t, 2 * kStride> input{};
   alignas(32) std::array<std::int32_t, kMaxOut> bias{};
   alignas(32) std::array<std::int32_t, kMaxOut> multiplier{};
   alignas(32) std::array<std::int32_t, kMaxOut> left_shift{};
@@ -99,6 +100,16 @@ class FullyConnected {
 
  private:
   void compute(const std::int8_t* x);
+
+  // The fused x86 kernels (AVX2, AVX-VNNI; kernels/qnn/fc_x86_fused.inc), chosen at configure();
+  // null on every other path, which runs compute() (copy, gemv_acc, requant, narrowing loop).
+  using Fused8 = void (*)(const detail::FusedFc&, const std::int8_t*, std::int8_t*);
+  using Fused16 = void (*)(const detail::FusedFc&, const std::int8_t*, std::int16_t*);
+  using Fused32 = void (*)(const detail::FusedFc&, const std::int8_t*, std::int32_t*);
+  Fused8 fused8_ = nullptr;
+  Fused16 fused16_ = nullptr;
+  Fused32 fused32_ = nullptr;
+  detail::FusedFc fused_{};
 
   FcMemory mem_{};
   detail::Requant rq_{};

@@ -49,6 +49,53 @@ void requant_scalar(const std::int32_t* acc, std::size_t n, const Requant& q, st
 void requant_avx2(const std::int32_t* acc, std::size_t n, const Requant& q, std::int32_t* out);
 void requant_neon(const std::int32_t* acc, std::size_t n, const Requant& q, std::int32_t* out);
 
+// The fused x86 FC (kernels/qnn/fc_x86_fused.inc): one call per layer does GEMV, requantisation,
+// narrowing and the store, 8 output rows per pass, reading x in place. Prepared by configure().
+struct FusedFc {
+  const std::int8_t* w;       // rows x stride, the standard padded layout
+  const std::int32_t* bias;   // rows entries, folded for the path (AVX-VNNI: -(zx + 128) * rowsum)
+  Requant q;                  // rows entries each
+  std::int8_t* scratch;       // 32 bytes, zero past `in`: the input copy, used only when in < 32
+  std::size_t rows;
+  std::size_t stride;
+  std::size_t in;
+  bool any_left_shift;        // false: every left shift is 0 and sat_shl is skipped (it is the identity)
+  // VPSHUFB masks moving the 32 bytes ending at x + in down by 32 - in % 32 (in >= 32, in % 32 != 0):
+  // tail = shuffle(L, tail_a) | shuffle(swap_halves(L), tail_b). 0x80 lanes give 0.
+  std::uint8_t tail_a[32];
+  std::uint8_t tail_b[32];
+};
+
+// Fills the tail masks of f for f.in (configure() calls it; kernels_scalar.cpp, no ISA needed).
+void prepare_fused_tail(FusedFc& f);
+
+// y[r] for r < rows: int8 / int16 outputs, or the int32 requantised values (run_raw).
+void fc_fused_avx2(const FusedFc& f, const std::int8_t* x, std::int8_t* y);
+void fc_fused_avx2(const FusedFc& f, const std::int8_t* x, std::int16_t* y);
+void fc_fused_avx2(const FusedFc& f, const std::int8_t* x, std::int32_t* y);
+// AVX-VNNI: same, with VPDPBUSD on x XOR 0x80 (the bias carries the -128 * rowsum term).
+void fc_fused_avxvnni(const FusedFc& f, const std::int8_t* x, std::int8_t* y);
+void fc_fused_avxvnni(const FusedFc& f, const std::int8_t* x, std::int16_t* y);
+void fc_fused_avxvnni(const FusedFc& f, const std::int8_t* x, std::int32_t* y);
+
+// The LSTM pointwise stage (kernels/qnn/README.md rule 8) on AVX2 for whole groups of 8 units:
+// pre = sat16(gx + gh) (gx, gh: the two FCs' int16-clamped outputs as int32, 4 * hidden rows),
+// the four gate tables, the cell update, tanh of the cell and the int8 requantisation of h.
+// Updates c[u] and h[u] for u < hidden / 8 * 8 and returns that count; the caller finishes the
+// remaining units with the scalar definition. Bit-identical to lstm_unit + fx::requantize.
+struct LstmPointwise {
+  const std::int16_t* sigmoid;  // the 513-entry tables (lut.hpp)
+  const std::int16_t* tanh;
+  std::size_t hidden;
+  int cell_shift;
+  std::int32_t h_multiplier;
+  int h_left;
+  int h_right;
+  std::int32_t h_zero_point;
+};
+std::size_t lstm_pointwise_avx2(const LstmPointwise& p, const std::int32_t* gx, const std::int32_t* gh,
+                                std::int16_t* c, std::int8_t* h);
+
 // Dispatch on a path known to be available (the layers check at configure()).
 void gemv_acc(Path p, const std::int8_t* w, std::size_t rows, std::size_t stride, const std::int8_t* x,
               const std::int32_t* bias, std::int32_t* acc);

@@ -8,6 +8,8 @@
 // x < 0 the negation wraps (-(-128) = -128 in int8) and the product has the wrong sign.
 #include <immintrin.h>
 
+#include <cstring>
+
 #include "kernels/qnn/fixedpoint.hpp"
 #include "kernels/qnn/kernels.hpp"
 
@@ -26,6 +28,33 @@ inline std::int32_t hsum(__m256i v) {
   s = _mm_add_epi32(s, _mm_shuffle_epi32(s, _MM_SHUFFLE(2, 3, 0, 1)));
   return _mm_cvtsi128_si32(s);
 }
+
+// The fused kernel's product steps: the same sign trick as dot32, with |x| computed once per call.
+struct Dot {
+  struct X {
+    __m256i ax;
+    __m256i xv;
+  };
+  static __m256i second(__m256i xv) { return _mm256_abs_epi8(xv); }
+  static X load(const std::int8_t* xs, const std::int8_t* as) {
+    return X{_mm256_loadu_si256(reinterpret_cast<const __m256i*>(as)),
+             _mm256_loadu_si256(reinterpret_cast<const __m256i*>(xs))};
+  }
+  static __m256i mac(__m256i acc, const X& x, __m256i w) {
+    const __m256i p = _mm256_maddubs_epi16(x.ax, _mm256_sign_epi8(w, x.xv));
+    return _mm256_add_epi32(acc, _mm256_madd_epi16(p, _mm256_set1_epi16(1)));
+  }
+  static __m256i mac4(__m256i acc, const std::int8_t* xs, const std::int8_t* as, __m256i w) {
+    std::int32_t xi;
+    std::int32_t ai;
+    std::memcpy(&xi, xs, 4);
+    std::memcpy(&ai, as, 4);
+    const __m256i p = _mm256_maddubs_epi16(_mm256_set1_epi32(ai), _mm256_sign_epi8(w, _mm256_set1_epi32(xi)));
+    return _mm256_add_epi32(acc, _mm256_madd_epi16(p, _mm256_set1_epi16(1)));
+  }
+};
+
+#include "kernels/qnn/fc_x86_fused.inc"
 
 }  // namespace
 
@@ -63,37 +92,6 @@ void gemv_acc_avx2(const std::int8_t* w, std::size_t rows, std::size_t stride, c
   }
 }
 
-namespace {
-
-// Eight lanes of fx::requantize, written step for step after the scalar definition.
-inline __m256i requant8(__m256i x, __m256i m, __m256i l, __m256i rs, __m256i vlo, __m256i vhi,
-                        __m256i zp) {
-  const __m256i imax = _mm256_set1_epi32(fx::kInt32Max);
-  const __m256i imin = _mm256_set1_epi32(fx::kInt32Min);
-  // sat_shl
-  const __m256i hi_lim = _mm256_srav_epi32(imax, l);
-  const __m256i lo_lim = _mm256_srav_epi32(imin, l);
-  __m256i v = _mm256_sllv_epi32(x, l);
-  v = _mm256_blendv_epi8(v, imax, _mm256_cmpgt_epi32(x, hi_lim));
-  v = _mm256_blendv_epi8(v, imin, _mm256_cmpgt_epi32(lo_lim, x));
-  // srdhm: ((int64)v * m + 2^30) >> 31, low 32 bits (m > 0, so the INT32_MIN^2 case cannot occur).
-  const __m256i nudge = _mm256_set1_epi64x(static_cast<long long>(1) << 30);
-  const __m256i even = _mm256_srli_epi64(_mm256_add_epi64(_mm256_mul_epi32(v, m), nudge), 31);
-  const __m256i odd = _mm256_srli_epi64(
-      _mm256_add_epi64(_mm256_mul_epi32(_mm256_srli_epi64(v, 32), _mm256_srli_epi64(m, 32)), nudge), 31);
-  v = _mm256_blend_epi32(even, _mm256_slli_epi64(odd, 32), 0xAA);
-  // rdbpot
-  const __m256i one = _mm256_set1_epi32(1);
-  const __m256i mask = _mm256_sub_epi32(_mm256_sllv_epi32(one, rs), one);
-  const __m256i rem = _mm256_and_si256(v, mask);
-  const __m256i thr = _mm256_sub_epi32(_mm256_srai_epi32(mask, 1), _mm256_srai_epi32(v, 31));
-  v = _mm256_sub_epi32(_mm256_srav_epi32(v, rs), _mm256_cmpgt_epi32(rem, thr));
-  // clamp, then zero point
-  v = _mm256_min_epi32(_mm256_max_epi32(v, vlo), vhi);
-  return _mm256_add_epi32(v, zp);
-}
-
-}  // namespace
 
 void requant_avx2(const std::int32_t* acc, std::size_t n, const Requant& q, std::int32_t* out) {
   const __m256i vlo = _mm256_set1_epi32(q.lo - q.zero_point);
@@ -104,7 +102,7 @@ void requant_avx2(const std::int32_t* acc, std::size_t n, const Requant& q, std:
     const auto ld = [r](const std::int32_t* p) {
       return _mm256_loadu_si256(reinterpret_cast<const __m256i*>(p + r));
     };
-    const __m256i v = requant8(ld(acc), ld(q.multiplier), ld(q.left_shift), ld(q.right_shift), vlo, vhi, zp);
+    const __m256i v = requant8<true>(ld(acc), ld(q.multiplier), ld(q.left_shift), ld(q.right_shift), vlo, vhi, zp);
     _mm256_storeu_si256(reinterpret_cast<__m256i*>(out + r), v);
   }
   for (; r < n; ++r) {
@@ -112,5 +110,102 @@ void requant_avx2(const std::int32_t* acc, std::size_t n, const Requant& q, std:
                             q.lo, q.hi);
   }
 }
+
+namespace {
+
+// T[i] | T[i + 1] << 16 for 8 indices i <= 511 (little-endian: one 32-bit load at T + i, inside the
+// 513 entries). Eight scalar loads and inserts rather than VPGATHERDD: on the EPYC (Zen 4) build
+// machine the gather measured 3.5 ns per 8 lanes, this 2.2 ns.
+inline __m256i table_pairs(const std::int16_t* table, __m256i i) {
+  const auto ld = [table](std::uint64_t k) {
+    std::int32_t v;
+    std::memcpy(&v, table + static_cast<std::uint32_t>(k), 4);
+    return v;
+  };
+  const __m128i il = _mm256_castsi256_si128(i);
+  const __m128i ih = _mm256_extracti128_si256(i, 1);
+  const auto a = static_cast<std::uint64_t>(_mm_cvtsi128_si64(il));
+  const auto b = static_cast<std::uint64_t>(_mm_extract_epi64(il, 1));
+  const auto c = static_cast<std::uint64_t>(_mm_cvtsi128_si64(ih));
+  const auto d = static_cast<std::uint64_t>(_mm_extract_epi64(ih, 1));
+  __m128i lo = _mm_cvtsi32_si128(ld(a));
+  lo = _mm_insert_epi32(lo, ld(a >> 32), 1);
+  lo = _mm_insert_epi32(lo, ld(b), 2);
+  lo = _mm_insert_epi32(lo, ld(b >> 32), 3);
+  __m128i hi = _mm_cvtsi32_si128(ld(c));
+  hi = _mm_insert_epi32(hi, ld(c >> 32), 1);
+  hi = _mm_insert_epi32(hi, ld(d), 2);
+  hi = _mm_insert_epi32(hi, ld(d >> 32), 3);
+  return _mm256_inserti128_si256(_mm256_castsi128_si256(lo), hi, 1);
+}
+
+// fx::lut513 on 8 int32 lanes holding Q3.12 values; the interpolation is the scalar expression in
+// int32, where it cannot overflow.
+inline __m256i lut513_8(const std::int16_t* table, __m256i x) {
+  const __m256i u = _mm256_add_epi32(x, _mm256_set1_epi32(32768));
+  const __m256i i = _mm256_srli_epi32(u, 7);
+  const __m256i f = _mm256_and_si256(u, _mm256_set1_epi32(127));
+  const __m256i d = table_pairs(table, i);
+  const __m256i a = _mm256_srai_epi32(_mm256_slli_epi32(d, 16), 16);
+  const __m256i b = _mm256_srai_epi32(d, 16);
+  const __m256i t = _mm256_mullo_epi32(_mm256_sub_epi32(b, a), f);
+  return _mm256_add_epi32(a, _mm256_srai_epi32(_mm256_add_epi32(t, _mm256_set1_epi32(64)), 7));
+}
+
+inline __m256i sat16_8(__m256i v) {
+  return _mm256_min_epi32(_mm256_max_epi32(v, _mm256_set1_epi32(-32768)), _mm256_set1_epi32(32767));
+}
+
+// fx::rdbpot with one exponent e in [0, 31] for all lanes.
+inline __m256i rdbpot_8(__m256i v, int e) {
+  const __m256i mask = _mm256_set1_epi32(static_cast<int>((1u << static_cast<unsigned>(e)) - 1u));
+  const __m256i rem = _mm256_and_si256(v, mask);
+  const __m256i thr = _mm256_sub_epi32(_mm256_srai_epi32(mask, 1), _mm256_srai_epi32(v, 31));
+  return _mm256_sub_epi32(_mm256_sra_epi32(v, _mm_cvtsi32_si128(e)), _mm256_cmpgt_epi32(rem, thr));
+}
+
+}  // namespace
+
+std::size_t lstm_pointwise_avx2(const LstmPointwise& p, const std::int32_t* gx, const std::int32_t* gh,
+                                std::int16_t* c, std::int8_t* h) {
+  const std::size_t hidden = p.hidden;
+  const int k = p.cell_shift;
+  const __m256i m = _mm256_set1_epi32(p.h_multiplier);
+  const __m256i l = _mm256_set1_epi32(p.h_left);
+  const __m256i rs = _mm256_set1_epi32(p.h_right);
+  const __m256i vlo = _mm256_set1_epi32(-128 - p.h_zero_point);
+  const __m256i vhi = _mm256_set1_epi32(127 - p.h_zero_point);
+  const __m256i zp = _mm256_set1_epi32(p.h_zero_point);
+  const auto pre = [gx, gh](std::size_t r) {  // sat16(FCx + FCh): both already inside int16
+    return sat16_8(_mm256_add_epi32(ld32(gx + r), ld32(gh + r)));
+  };
+  std::size_t u = 0;
+  for (; u + 8 <= hidden; u += 8) {  // bounded: hidden / 8 groups
+    const __m256i ig = lut513_8(p.sigmoid, pre(u));
+    const __m256i fg = lut513_8(p.sigmoid, pre(hidden + u));
+    const __m256i gg = lut513_8(p.tanh, pre(2 * hidden + u));
+    const __m256i og = lut513_8(p.sigmoid, pre(3 * hidden + u));
+    const __m256i c0 = _mm256_cvtepi16_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(c + u)));
+    // c = sat16(sat16(rdbpot(f * c, 15)) + sat16(rdbpot(i * g, 30 - k))); both products fit int32.
+    const __m256i fc = sat16_8(rdbpot_8(_mm256_mullo_epi32(fg, c0), 15));
+    const __m256i ic = sat16_8(rdbpot_8(_mm256_mullo_epi32(ig, gg), 30 - k));
+    const __m256i c1 = sat16_8(_mm256_add_epi32(fc, ic));
+    // cell_to_q3_12: rounding shift down for k >= 12, saturating shift up (c * 2^(12 - k) fits int32).
+    const __m256i q = k >= 12 ? sat16_8(rdbpot_8(c1, k - 12))
+                              : sat16_8(_mm256_sll_epi32(c1, _mm_cvtsi32_si128(12 - k)));
+    const __m256i hq30 = _mm256_mullo_epi32(og, lut513_8(p.tanh, q));
+    const __m256i hv = requant8<true>(hq30, m, l, rs, vlo, vhi, zp);
+    // Narrow: both are inside their types already, so the saturating packs are exact.
+    const __m128i c16 = _mm_packs_epi32(_mm256_castsi256_si128(c1), _mm256_extracti128_si256(c1, 1));
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(c + u), c16);
+    const __m128i h16 = _mm_packs_epi32(_mm256_castsi256_si128(hv), _mm256_extracti128_si256(hv, 1));
+    _mm_storel_epi64(reinterpret_cast<__m128i*>(h + u), _mm_packs_epi16(h16, h16));
+  }
+  return u;
+}
+
+void fc_fused_avx2(const FusedFc& f, const std::int8_t* x, std::int8_t* y) { fc_fused(f, x, y); }
+void fc_fused_avx2(const FusedFc& f, const std::int8_t* x, std::int16_t* y) { fc_fused(f, x, y); }
+void fc_fused_avx2(const FusedFc& f, const std::int8_t* x, std::int32_t* y) { fc_fused(f, x, y); }
 
 }  // namespace imitfilm::qnn::detail

@@ -8,6 +8,9 @@
 // this one would even be exact for -128 weights; the [-127, 127] rule stays for the other paths.)
 #include <immintrin.h>
 
+#include <cstring>
+
+#include "kernels/qnn/fixedpoint.hpp"
 #include "kernels/qnn/kernels.hpp"
 
 namespace imitfilm::qnn::detail {
@@ -20,6 +23,24 @@ inline std::int32_t hsum(__m256i v) {
   return _mm_cvtsi128_si32(s);
 }
 inline __m256i ld(const std::int8_t* p) { return _mm256_loadu_si256(reinterpret_cast<const __m256i*>(p)); }
+
+// The fused kernel's product steps: u = x XOR 0x80 once per call, one VPDPBUSD per 32 products.
+struct Dot {
+  struct X {
+    __m256i ux;
+  };
+  static __m256i second(__m256i xv) { return _mm256_xor_si256(xv, _mm256_set1_epi8(static_cast<char>(0x80))); }
+  static X load(const std::int8_t*, const std::int8_t* as) { return X{ld(as)}; }
+  static __m256i mac(__m256i acc, const X& x, __m256i w) { return _mm256_dpbusd_avx_epi32(acc, x.ux, w); }
+  static __m256i mac4(__m256i acc, const std::int8_t*, const std::int8_t* as, __m256i w) {
+    std::int32_t ai;
+    std::memcpy(&ai, as, 4);
+    return _mm256_dpbusd_avx_epi32(acc, _mm256_set1_epi32(ai), w);
+  }
+};
+
+#include "kernels/qnn/fc_x86_fused.inc"
+
 }  // namespace
 
 void gemv_acc_avxvnni(const std::int8_t* w, std::size_t rows, std::size_t stride, const std::int8_t* x,
@@ -50,5 +71,9 @@ void gemv_acc_avxvnni(const std::int8_t* w, std::size_t rows, std::size_t stride
     acc[r] = bias[r] + hsum(a0);
   }
 }
+
+void fc_fused_avxvnni(const FusedFc& f, const std::int8_t* x, std::int8_t* y) { fc_fused(f, x, y); }
+void fc_fused_avxvnni(const FusedFc& f, const std::int8_t* x, std::int16_t* y) { fc_fused(f, x, y); }
+void fc_fused_avxvnni(const FusedFc& f, const std::int8_t* x, std::int32_t* y) { fc_fused(f, x, y); }
 
 }  // namespace imitfilm::qnn::detail

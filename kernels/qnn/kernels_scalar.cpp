@@ -23,4 +23,27 @@ void requant_scalar(const std::int32_t* acc, std::size_t n, const Requant& q, st
   }
 }
 
+void prepare_fused_tail(FusedFc& f) {
+  // tail[j] = L[j + s] for j < 32 - s, L = the 32 bytes ending at x + in, s = 32 - in % 32.
+  // Lane 0 takes byte t = j + s from L's low half (t < 16, via tail_a) or from its high half (via
+  // the half-swapped copy, tail_b); lane 1 takes it from L's high half (in-lane index t - 16).
+  const std::size_t rem = f.in % 32;
+  const std::size_t s = 32 - rem;
+  for (std::size_t j = 0; j < 32; ++j) {
+    f.tail_a[j] = 0x80;
+    f.tail_b[j] = 0x80;
+    const std::size_t t = j + s;
+    if (rem == 0 || t >= 32) continue;
+    if (j < 16) {
+      if (t < 16) {
+        f.tail_a[j] = static_cast<std::uint8_t>(t);
+      } else {
+        f.tail_b[j] = static_cast<std::uint8_t>(t - 16);
+      }
+    } else {
+      f.tail_a[j] = static_cast<std::uint8_t>(t - 16);
+    }
+  }
+}
+
 }  // namespace imitfilm::qnn::detail

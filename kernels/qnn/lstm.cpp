@@ -2,6 +2,8 @@
 
 #include "kernels/qnn/elementwise.hpp"
 #include "kernels/qnn/fixedpoint.hpp"
+#include "kernels/qnn/kernels.hpp"
+#include "kernels/qnn/lut.hpp"
 
 namespace imitfilm::qnn {
 
@@ -44,6 +46,8 @@ Status Lstm::configure(const LstmParams& p, const LstmMemory& mem, Path path) {
   h_mult_ = p.hidden_multiplier;
   h_left_ = p.hidden_exponent > 0 ? p.hidden_exponent : 0;
   h_right_ = p.hidden_exponent < 0 ? -p.hidden_exponent : 0;
+  // The AVX2 pointwise stage serves both AVX2 paths (AVX-VNNI implies AVX2).
+  pointwise_avx2_ = path == Path::kAvx2 || path == Path::kAvxVnni;
   configured_ = true;
   reset();
   return Status::kOk;
@@ -62,6 +66,15 @@ Status Lstm::step(const std::int8_t* x) {
   const std::int32_t* gh = nullptr;
   (void)fcx_.run_raw(x, gx);
   (void)fch_.run_raw(mem_.h, gh);  // reads h into its own padded copy before h is overwritten
+  std::size_t done = 0;  // units already updated by a SIMD pointwise stage
+#if defined(IMITFILM_QNN_X86)
+  if (pointwise_avx2_) {
+    const detail::LstmPointwise pw{kSigmoidTableQ15, kTanhTableQ15, hidden_, cell_shift_, h_mult_, h_left_,
+                                   h_right_, h_zp_};
+    done = detail::lstm_pointwise_avx2(pw, gx, gh, mem_.c, mem_.h);
+    if (done == hidden_) return Status::kOk;
+  }
+#endif
   const std::size_t rows = 4 * hidden_;
   for (std::size_t r = 0; r < rows; ++r) {
     mem_.pre[r] = fx::add_sat16(static_cast<std::int16_t>(gx[r]), static_cast<std::int16_t>(gh[r]));
@@ -80,7 +93,7 @@ Status Lstm::step(const std::int8_t* x) {
   const int left = h_left_;
   const int right = h_right_;
   const std::int32_t zp = h_zp_;
-  for (std::size_t u = 0; u < hidden; ++u) {
+  for (std::size_t u = done; u < hidden; ++u) {
     std::int16_t cu = c[u];
     const std::int32_t h_q30 = lstm_unit(pi[u], pf[u], pg[u], po[u], k, cu);
     c[u] = cu;

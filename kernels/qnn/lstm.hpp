@@ -89,6 +89,7 @@ class Lstm {
   std::int32_t h_mult_ = 0;
   int h_left_ = 0;
   int h_right_ = 0;
+  bool pointwise_avx2_ = false;  // whole groups of 8 units by detail::lstm_pointwise_avx2
   bool configured_ = false;
 };
 

@@ -232,3 +232,69 @@ TEST(QnnFc, BadConfigurationsAreRefusedAtConfigure) {
   std::int16_t y16[8];
   EXPECT_EQ(fc.run(x, y16), qnn::Status::kActivationRange);
 }
+
+TEST(QnnFc, FusedPathsEveryTailAndGroupRemainder) {
+  // The fused x86 kernels (fc_x86_fused.inc) have separate code for: in % 32 (the tail block built
+  // by shuffles for in >= 32, by a byte copy below 32), out % 8 (row-major partial group, masked
+  // loads and narrowing stores of exactly n values), left shifts present or not (sat_shl skipped),
+  // and three output types (int8, int16, and the int32 values of run_raw). Every combination
+  // against the scalar reference; x and y live in vectors of exactly in / out values, so the
+  // sanitizer build sees any access past them.
+  std::mt19937 rng(24);
+  const std::size_t ins[] = {1, 3, 4, 5, 15, 16, 17, 31, 32, 33, 47, 48, 63, 64, 65, 71, 95, 96, 97, 128, 191, 192, 300};
+  int cases = 0;
+  for (std::size_t in : ins) {
+    for (std::size_t out = 1; out <= 26; out += (out < 17 ? 1 : 3)) {
+      const bool shl = (in + out) % 2 == 0;
+      FcProblem pr = qnn::test::random_problem(rng, in, out, shl ? -31 : -14, shl ? 15 : -6);
+      qnn::FcParams p = pr.params();
+      p.input_zero_point = qnn::test::rand_int_ext(rng, -128, 127);
+      p.output_zero_point = qnn::test::rand_int_ext(rng, -128, 127);
+      p.relu = out % 3 == 0;
+      const std::vector<std::int32_t> want8 = run_fc<std::int8_t>(g_ref_buf, p, qnn::Path::kScalar, pr.x);
+      ASSERT_EQ(want8, model(pr, p));
+      qnn::FcParams p16 = p;
+      p16.output_type = qnn::OutputType::kInt16;
+      p16.output_zero_point = 0;
+      const std::vector<std::int32_t> want16 = run_fc<std::int16_t>(g_ref_buf, p16, qnn::Path::kScalar, pr.x);
+      for (qnn::Path path : qnn::test::paths()) {
+        ASSERT_EQ(run_fc<std::int8_t>(g_path_buf, p, path, pr.x), want8)
+            << qnn::path_name(path) << " in " << in << " out " << out;
+        ASSERT_EQ(run_fc<std::int16_t>(g_path_buf, p16, path, pr.x), want16)
+            << qnn::path_name(path) << " in " << in << " out " << out;
+        qnn::FullyConnected fc;
+        ASSERT_EQ(fc.configure(p16, g_path_buf.memory(), path), qnn::Status::kOk);
+        const std::int32_t* raw = nullptr;
+        ASSERT_EQ(fc.run_raw(pr.x.data(), raw), qnn::Status::kOk);
+        ASSERT_EQ(std::vector<std::int32_t>(raw, raw + out), want16) << qnn::path_name(path) << " run_raw";
+        ++cases;
+      }
+    }
+  }
+  EXPECT_GT(cases, 0);
+}
+
+TEST(QnnFc, FusedPathsStoreFullGroupsInterleaved) {
+  // QNN-003 on the fused x86 paths: each full group of 8 rows is interleaved in 4-byte chunks
+  // (row j of the group at bytes 4j..4j+3 of each 32-byte chunk); the last out % 8 rows are
+  // row-major; padding is zero; the buffer size is the row-major one.
+  std::mt19937 rng(25);
+  FcProblem pr = qnn::test::random_problem(rng, 45, 19, -10, -8);
+  const qnn::FcParams p = pr.params();
+  bool any = false;
+  for (qnn::Path path : {qnn::Path::kAvx2, qnn::Path::kAvxVnni}) {
+    if (!qnn::path_available(path)) continue;
+    any = true;
+    qnn::FullyConnected fc;
+    ASSERT_EQ(fc.configure(p, g_ref_buf.memory(), path), qnn::Status::kOk);
+    ASSERT_EQ(fc.stride(), 64u);
+    for (std::size_t o = 0; o < 19; ++o) {
+      for (std::size_t i = 0; i < 64; ++i) {
+        const std::size_t at = o < 16 ? o / 8 * 8 * 64 + i / 4 * 32 + o % 8 * 4 + i % 4 : o * 64 + i;
+        const std::int8_t want = i < 45 ? pr.w[o * 45 + i] : std::int8_t{0};
+        ASSERT_EQ(fc.padded_weights()[at], want) << qnn::path_name(path) << " o " << o << " i " << i;
+      }
+    }
+  }
+  if (!any) GTEST_SKIP() << "no fused x86 path on this machine";
+}

@@ -7,7 +7,10 @@
 #include <random>
 #include <vector>
 
+#include "kernels/qnn/elementwise.hpp"
+#include "kernels/qnn/kernels.hpp"
 #include "kernels/qnn/lstm.hpp"
+#include "kernels/qnn/lut.hpp"
 #include "models/float/layers.hpp"
 #include "models/quant/layers.hpp"
 #include "tests/qnn/qnn_test_util.hpp"
@@ -200,4 +203,83 @@ TEST(QnnLstm, BadConfigurationsAreRefusedAtConfigure) {
   ex[2] = 40;
   p.input_exponent = ex.data();
   EXPECT_EQ(lstm.configure(p, small.memory()), qnn::Status::kMultiplierOutOfRange);
+}
+
+TEST(QnnLstm, Avx2PointwiseStageMatchesScalarOnEveryCellShift) {
+  // The AVX2 pointwise stage (detail::lstm_pointwise_avx2, used by the AVX2 and AVX-VNNI paths)
+  // against lstm_unit + fx::requantize, directly: every cell shift, gate inputs over the whole int16
+  // range (ends included, so the adds saturate and the tables are hit at both ends), cell states at
+  // the extremes, h exponents with left shifts, extreme h zero points.
+  if (!qnn::path_available(qnn::Path::kAvx2)) GTEST_SKIP() << "no AVX2 on this machine";
+#if defined(__x86_64__) || defined(__i386__)
+  std::mt19937 rng(33);
+  constexpr std::size_t kHidden = 40;
+  for (int k = 0; k <= 15; ++k) {
+    for (int trial = 0; trial < 40; ++trial) {
+      std::vector<std::int32_t> gx(4 * kHidden), gh(4 * kHidden);
+      for (auto& v : gx) v = qnn::test::rand_int_ext(rng, -32768, 32767);
+      for (auto& v : gh) v = qnn::test::rand_int_ext(rng, -32768, 32767);
+      std::vector<std::int16_t> c(kHidden);
+      for (auto& v : c) v = static_cast<std::int16_t>(qnn::test::rand_int_ext(rng, -32768, 32767));
+      const int e = qnn::test::rand_int_ext(rng, -31, 15);
+      const std::int32_t zp = qnn::test::rand_int_ext(rng, -128, 127);
+      const qnn::detail::LstmPointwise pw{qnn::kSigmoidTableQ15, qnn::kTanhTableQ15, kHidden, k,
+                                          qnn::test::rand_int_ext(rng, 1 << 30, 2147483647), e > 0 ? e : 0,
+                                          e < 0 ? -e : 0, zp};
+      std::vector<std::int16_t> want_c = c;
+      std::vector<std::int8_t> want_h(kHidden);
+      for (std::size_t u = 0; u < kHidden; ++u) {
+        const auto pre = [&](std::size_t r) {
+          return qnn::fx::add_sat16(static_cast<std::int16_t>(gx[r]), static_cast<std::int16_t>(gh[r]));
+        };
+        const std::int32_t q30 = qnn::lstm_unit(pre(u), pre(kHidden + u), pre(2 * kHidden + u),
+                                                pre(3 * kHidden + u), k, want_c[u]);
+        want_h[u] = static_cast<std::int8_t>(
+            qnn::fx::requantize(q30, pw.h_multiplier, pw.h_left, pw.h_right, zp, -128, 127));
+      }
+      std::vector<std::int8_t> h(kHidden, 0);
+      const std::size_t done = qnn::detail::lstm_pointwise_avx2(pw, gx.data(), gh.data(), c.data(), h.data());
+      ASSERT_EQ(done, kHidden / 8 * 8);
+      for (std::size_t u = 0; u < done; ++u) {
+        ASSERT_EQ(c[u], want_c[u]) << "k " << k << " unit " << u;
+        ASSERT_EQ(h[u], want_h[u]) << "k " << k << " unit " << u;
+      }
+    }
+  }
+#endif
+}
+
+TEST(QnnLstm, AllPathsBitIdenticalOnEveryCellShiftAndTail) {
+  // Whole LSTMs on every path: hidden sizes with and without a tail of < 8 units, every cell shift,
+  // wide gate exponents (saturating pre-activations), h exponents with left shifts.
+  std::mt19937 rng(34);
+  const std::size_t hiddens[] = {1, 7, 8, 9, 16, 23, 32, 64};
+  for (std::size_t hidden : hiddens) {
+    for (int k = 0; k <= 15; k += 3) {
+      const std::size_t in = static_cast<std::size_t>(qnn::test::rand_int_ext(rng, 1, 130));
+      RandomLstm l = random_lstm(rng, in, hidden);
+      for (auto& e : l.ex) e = qnn::test::rand_int_ext(rng, -12, 4);
+      l.p.cell_shift = k;
+      const int he = qnn::test::rand_int_ext(rng, -31, 15);
+      l.p.hidden_exponent = he;
+      l.p.hidden_multiplier = qnn::test::rand_int_ext(rng, 1 << 30, 2147483647);
+      l.p.hidden_zero_point = qnn::test::rand_int_ext(rng, -128, 127);
+      constexpr std::size_t kSteps = 6;
+      std::vector<std::int8_t> xs(kSteps * in);
+      for (auto& v : xs) v = static_cast<std::int8_t>(qnn::test::rand_int_ext(rng, -128, 127));
+      qnn::Lstm ref;
+      ASSERT_EQ(ref.configure(l.p, g_ref.memory(), qnn::Path::kScalar), qnn::Status::kOk);
+      std::vector<std::int8_t> want(kSteps * hidden);
+      ASSERT_EQ(ref.run_sequence(xs.data(), kSteps, in, want.data()), qnn::Status::kOk);
+      const std::vector<std::int16_t> want_c(ref.cell_state(), ref.cell_state() + hidden);
+      for (qnn::Path path : qnn::test::paths()) {
+        qnn::Lstm alt;
+        ASSERT_EQ(alt.configure(l.p, g_alt.memory(), path), qnn::Status::kOk);
+        std::vector<std::int8_t> got(kSteps * hidden);
+        ASSERT_EQ(alt.run_sequence(xs.data(), kSteps, in, got.data()), qnn::Status::kOk);
+        ASSERT_EQ(got, want) << qnn::path_name(path) << " hidden " << hidden << " k " << k;
+        ASSERT_EQ(std::vector<std::int16_t>(alt.cell_state(), alt.cell_state() + hidden), want_c);
+      }
+    }
+  }
 }
