@@ -33,7 +33,9 @@
 namespace imitfilm::models::blob {
 
 constexpr std::uint8_t kMagic[4] = {'I', 'F', 'M', 'B'};
-constexpr std::uint16_t kBlobVersion = 1;
+// 2: the action network is residual (MLP 2 outputs a_{t+1} - a_t); a version-1 blob's MLP 2 gave
+//    a_{t+1} itself and would be misread, so it is refused.
+constexpr std::uint16_t kBlobVersion = 2;
 constexpr std::size_t kHeaderBytes = 48;
 constexpr std::size_t kEntryBytes = 48;
 constexpr std::size_t kNameBytes = 24;

@@ -51,6 +51,8 @@ void action_next(const ActionNetwork& net, const float* context, const float* ac
   net.mlp2_a.forward(in.data(), hid.data());
   relu(hid.data(), hid.size());
   net.mlp2_b.forward(hid.data(), next_action);
+  // Residual: MLP 2 outputs the change of the action over one snippet (models/float/README.md).
+  for (std::size_t k = 0; k < kActionDim; ++k) next_action[k] += action[k];
 }
 
 }  // namespace imitfilm::models::fl

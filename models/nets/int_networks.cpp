@@ -187,7 +187,9 @@ IntStatus IntNetworks::action(const std::int8_t* v, const std::int8_t* fg_emb, c
   m2a_.run(act_in_.data(), hid2_.data());
   std::array<std::int16_t, kActionDim> out{};
   m2b_.run(hid2_.data(), out.data());
-  for (std::size_t k = 0; k < kActionDim; ++k) next[k] = static_cast<float>(out[k]) * io_[kIoActionScale];
+  // MLP 2 gives the change of the action; it is added to the exact (float) current action, not to
+  // its int8 copy on MLP 2's input, so the step keeps the input's precision.
+  for (std::size_t k = 0; k < kActionDim; ++k) next[k] = current[k] + static_cast<float>(out[k]) * io_[kIoActionScale];
   return IntStatus::kOk;
 }
 

@@ -118,8 +118,8 @@ nets::CalibrationRanges calibrate(const nets::FloatModels& m, const std::vector<
         for (float x : h2) r.m2a_max = std::max(r.m2a_max, x);
         std::array<float, kActionDim> o{};
         m.action.mlp2_b.forward(h2.data(), o.data());
+        // MLP 2's output is the change of the action (the residual): its own range sets the scale.
         for (float x : o) r.out_max_abs = std::max(r.out_max_abs, std::fabs(x));
-        for (std::size_t d = 0; d < kActionDim; ++d) r.out_max_abs = std::max(r.out_max_abs, std::fabs(a[d]));
       }
     }
   }

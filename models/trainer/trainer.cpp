@@ -207,7 +207,9 @@ struct ActionNetImpl : tnn::Module {
         m2a(register_module("m2a", tnn::Linear(static_cast<std::int64_t>(kActionIn), static_cast<std::int64_t>(kActionHidden)))),
         m2b(register_module("m2b", tnn::Linear(static_cast<std::int64_t>(kActionHidden), static_cast<std::int64_t>(kActionDim)))) {}
   Tensor context(const Tensor& x) { return m1b->forward(torch::relu(m1a->forward(x))); }
-  Tensor next(const Tensor& ctx, const Tensor& a) { return m2b->forward(torch::relu(m2a->forward(torch::cat({ctx, a}, 1)))); }
+  // MLP 2 gives the change of the action; the next action is the current one plus that change
+  // (models/float/README.md, "The action is residual").
+  Tensor next(const Tensor& ctx, const Tensor& a) { return a + m2b->forward(torch::relu(m2a->forward(torch::cat({ctx, a}, 1)))); }
   tnn::Linear m1a, m1b, m2a, m2b;
 };
 TORCH_MODULE(ActionNet);
@@ -298,10 +300,19 @@ struct StyleBatch {
 };
 
 // Pads the chosen (possibly cropped) sequences to the longest one.
+// A lead-in: snippets [s0, s1) of another video, played before a training sequence (video < 0: none).
+struct LeadIn {
+  std::int64_t video = -1;
+  int s0 = 0, s1 = 0;
+  int length() const { return video < 0 ? 0 : s1 - s0; }
+};
+
 StyleBatch make_style_batch(const std::vector<VideoEmbeddings>& vids, const std::vector<std::int64_t>& pick,
-                            const std::vector<std::pair<int, int>>& ranges) {
+                            const std::vector<std::pair<int, int>>& ranges, const std::vector<LeadIn>& leads) {
   std::int64_t tmax = 0;
-  for (const auto& r : ranges) tmax = std::max<std::int64_t>(tmax, r.second - r.first);
+  for (std::size_t j = 0; j < ranges.size(); ++j) {
+    tmax = std::max<std::int64_t>(tmax, ranges[j].second - ranges[j].first + leads[j].length());
+  }
   const std::int64_t b = static_cast<std::int64_t>(pick.size());
   const std::int64_t fe = static_cast<std::int64_t>(kFgEmbedding), be = static_cast<std::int64_t>(kBgEmbedding);
   std::vector<float> fg(static_cast<std::size_t>(tmax * b * fe), 0.0f), bg(static_cast<std::size_t>(tmax * b * be), 0.0f);
@@ -311,17 +322,23 @@ StyleBatch make_style_batch(const std::vector<VideoEmbeddings>& vids, const std:
   for (std::int64_t j = 0; j < b; ++j) {
     const VideoEmbeddings& v = vids[static_cast<std::size_t>(pick[static_cast<std::size_t>(j)])];
     const auto [s0, s1] = ranges[static_cast<std::size_t>(j)];
-    for (int t = s0; t < s1; ++t) {
-      const std::int64_t tt = t - s0;
-      std::copy_n(v.fg.data() + static_cast<std::size_t>(t) * kFgEmbedding, kFgEmbedding,
+    const LeadIn& lead = leads[static_cast<std::size_t>(j)];
+    std::int64_t tt = 0;
+    const auto put = [&](const VideoEmbeddings& src, int t) {
+      std::copy_n(src.fg.data() + static_cast<std::size_t>(t) * kFgEmbedding, kFgEmbedding,
                   fg.data() + static_cast<std::size_t>((tt * b + j) * fe));
-      std::copy_n(v.bg.data() + static_cast<std::size_t>(t) * kBgEmbedding, kBgEmbedding,
+      std::copy_n(src.bg.data() + static_cast<std::size_t>(t) * kBgEmbedding, kBgEmbedding,
                   bg.data() + static_cast<std::size_t>((tt * b + j) * be));
       mask[static_cast<std::size_t>(tt * b + j)] = 1;
+      ++tt;
+    };
+    if (lead.video >= 0) {
+      for (int t = lead.s0; t < lead.s1; ++t) put(vids[static_cast<std::size_t>(lead.video)], t);
     }
-    len[static_cast<std::size_t>(j)] = s1 - s0;
-    y[static_cast<std::size_t>(j)] = v.style;
-    inv_t[static_cast<std::size_t>(j)] = 1.0f / static_cast<float>(s1 - s0);
+    for (int t = s0; t < s1; ++t) put(v, t);
+    len[static_cast<std::size_t>(j)] = tt;
+    y[static_cast<std::size_t>(j)] = v.style;  // the style of the latest part: the current style
+    inv_t[static_cast<std::size_t>(j)] = 1.0f / static_cast<float>(tt);
   }
   StyleBatch sb;
   sb.fg = torch::from_blob(fg.data(), {tmax, b, fe}, torch::kFloat32).clone();
@@ -338,16 +355,46 @@ StyleNet train_style(StyleKind kind, const std::vector<VideoEmbeddings>& vids, c
   StyleNet net(kind, cfg.style_input_dropout, cfg.style_feature_dropout);
   net->train();
   Adamax opt(net->parameters(), cfg.lr);
-  std::vector<std::int64_t> idx(vids.size());
+  // Each epoch sees every video style_crops times, each time as its own random crop (or whole):
+  // a paper-size set has only ~200 videos with flips, too few sequences for the LSTMs alone.
+  const std::size_t per_video = static_cast<std::size_t>(std::max(1, cfg.style_crops));
+  std::vector<std::int64_t> idx(vids.size() * per_video);
   std::iota(idx.begin(), idx.end(), 0);
   std::uniform_real_distribution<float> u01(0.0f, 1.0f);
   for (int ep = 1; ep <= cfg.style_epochs; ++ep) {
     // Crops first, then batches of similar length (less padding: the LSTMs run to the longest
-    // sequence of a batch), then the batches in random order.
-    std::vector<std::pair<int, int>> crop(vids.size());
-    for (std::size_t p = 0; p < vids.size(); ++p) {
-      const int t = vids[p].steps;
+    // sequence of a batch), then the batches in random order. Sample q is video q / per_video.
+    std::vector<std::pair<int, int>> crop(idx.size());
+    std::vector<LeadIn> lead(idx.size());
+    for (std::size_t p = 0; p < idx.size(); ++p) {
+      const int t = vids[p / per_video].steps;
       int s0 = 0, s1 = t;
+      if (cfg.style_switch_prob > 0.0f && t >= 2 && u01(rng) < cfg.style_switch_prob) {
+        // A style switch (the mixed demos of DESIGN.md section 7): a stretch of a video of another
+        // style, then 2..8 snippets of this one, labelled with this one's style. The network learns
+        // that the latest snippets decide, so after a cut in style its probability of the old style
+        // falls as the paper's 0.6 rule expects; whole single-style sequences keep their label.
+        std::uniform_int_distribution<std::size_t> uv(0, vids.size() - 1);
+        std::size_t other = uv(rng);
+        for (int tries = 0; tries < 16 && (vids[other].style == vids[p / per_video].style || vids[other].steps < 3); ++tries) {
+          other = uv(rng);
+        }
+        if (vids[other].style != vids[p / per_video].style && vids[other].steps >= 3) {
+          std::uniform_int_distribution<int> ut(2, std::min(t, 8));
+          const int l = ut(rng);
+          std::uniform_int_distribution<int> us(0, t - l);
+          s0 = us(rng);
+          s1 = s0 + l;
+          const int lt = vids[other].steps;
+          std::uniform_int_distribution<int> ull(3, std::min(lt, 16));
+          const int ll = ull(rng);
+          std::uniform_int_distribution<int> uls(0, lt - ll);
+          const int l0 = uls(rng);
+          lead[p] = LeadIn{static_cast<std::int64_t>(other), l0, l0 + ll};
+          crop[p] = {s0, s1};
+          continue;
+        }
+      }
       if (t > 4 && u01(rng) < cfg.style_crop_prob) {
         // A random contiguous crop of at least half the video (robustness to where a demo starts
         // and ends; the segmentation feeds growing prefixes).
@@ -360,10 +407,11 @@ StyleNet train_style(StyleKind kind, const std::vector<VideoEmbeddings>& vids, c
       crop[p] = {s0, s1};
     }
     std::shuffle(idx.begin(), idx.end(), rng);
-    std::stable_sort(idx.begin(), idx.end(), [&](std::int64_t a, std::int64_t b) {
-      return crop[static_cast<std::size_t>(a)].second - crop[static_cast<std::size_t>(a)].first <
-             crop[static_cast<std::size_t>(b)].second - crop[static_cast<std::size_t>(b)].first;
-    });
+    const auto length = [&](std::int64_t q) {
+      const auto u = static_cast<std::size_t>(q);
+      return crop[u].second - crop[u].first + lead[u].length();
+    };
+    std::stable_sort(idx.begin(), idx.end(), [&](std::int64_t a, std::int64_t b) { return length(a) < length(b); });
     std::vector<std::size_t> starts;
     for (std::size_t b0 = 0; b0 < idx.size(); b0 += static_cast<std::size_t>(cfg.style_batch)) starts.push_back(b0);
     std::shuffle(starts.begin(), starts.end(), rng);
@@ -371,10 +419,16 @@ StyleNet train_style(StyleKind kind, const std::vector<VideoEmbeddings>& vids, c
     int batches = 0;
     for (std::size_t b0 : starts) {
       const std::size_t b1 = std::min(idx.size(), b0 + static_cast<std::size_t>(cfg.style_batch));
-      std::vector<std::int64_t> pick(idx.begin() + static_cast<std::ptrdiff_t>(b0), idx.begin() + static_cast<std::ptrdiff_t>(b1));
+      std::vector<std::int64_t> pick;
       std::vector<std::pair<int, int>> ranges;
-      for (std::int64_t p : pick) ranges.push_back(crop[static_cast<std::size_t>(p)]);
-      StyleBatch sb = make_style_batch(vids, pick, ranges);
+      std::vector<LeadIn> leads;
+      for (std::size_t q = b0; q < b1; ++q) {
+        const auto sample = static_cast<std::size_t>(idx[q]);
+        pick.push_back(static_cast<std::int64_t>(sample / per_video));
+        ranges.push_back(crop[sample]);
+        leads.push_back(lead[sample]);
+      }
+      StyleBatch sb = make_style_batch(vids, pick, ranges, leads);
       Tensor bf, bb;
       Tensor logits = net->forward(sb.fg, sb.bg, sb.mask, sb.len, &bf, &bb);
       Tensor loss = torch::cross_entropy_loss(logits, sb.y);
@@ -468,6 +522,11 @@ ActionNet train_action(ActionTuples& d, bool style_term, const TrainConfig& cfg,
   const Tensor as = to_tensor(d.as, d.n, kActionDim), as1 = to_tensor(d.as1, d.n, kActionDim);
   std::vector<std::int64_t> idx(static_cast<std::size_t>(d.n));
   std::iota(idx.begin(), idx.end(), 0);
+  // Noise on the current action (training only): in flight a_t is the network's own previous
+  // output and the measured s, not the ground truth, so the net must learn to correct an a_t that is
+  // off from what the observation shows. Per component, a share of that component's spread.
+  const Tensor noise_sd = cfg.action_input_noise > 0.0f ? torch::cat({ac, as}, 0).std(0, true, true) * cfg.action_input_noise
+                                                        : torch::zeros({1, static_cast<std::int64_t>(kActionDim)});
   for (int ep = 1; ep <= cfg.action_epochs; ++ep) {
     std::shuffle(idx.begin(), idx.end(), rng);
     double sum = 0.0;
@@ -478,10 +537,13 @@ ActionNet train_action(ActionTuples& d, bool style_term, const TrainConfig& cfg,
       Tensor ctx = net->context(x.index_select(0, bi));
       // Paper Eq. 5: ||f(a_t^c, v, o_t^c) - a_{t+1}^c|| + lambda ||f(a_t'^s, v, o_t^c) - a_{t'+1}^s||
       // (Euclidean norms; Duan et al.: the first term only).
-      Tensor loss = (net->next(ctx, ac.index_select(0, bi)) - ac1.index_select(0, bi)).norm(2, {1}).mean();
+      const auto noisy = [&](const Tensor& a) {
+        return cfg.action_input_noise > 0.0f ? a + torch::randn_like(a) * noise_sd : a;
+      };
+      Tensor loss = (net->next(ctx, noisy(ac.index_select(0, bi))) - ac1.index_select(0, bi)).norm(2, {1}).mean();
       if (style_term) {
         loss = loss + cfg.lambda_style *
-                          (net->next(ctx, as.index_select(0, bi)) - as1.index_select(0, bi)).norm(2, {1}).mean();
+                          (net->next(ctx, noisy(as.index_select(0, bi))) - as1.index_select(0, bi)).norm(2, {1}).mean();
       }
       opt.zero_grad();
       loss.backward();
@@ -651,7 +713,7 @@ ParityResult torch_parity(const nets::FloatModels& m, const std::vector<ClipFeat
     std::vector<std::int64_t> pick{0};
     std::vector<std::pair<int, int>> ranges{{0, t}};
     std::vector<VideoEmbeddings> vv{e};
-    StyleBatch sb = make_style_batch(vv, pick, ranges);
+    StyleBatch sb = make_style_batch(vv, pick, ranges, {LeadIn{}});
     std::array<float, kStyleFeature> v{};
     std::array<float, kStyleClasses> p{};
     fl::style_forward(m.style, e.fg.data(), e.bg.data(), static_cast<std::size_t>(t), *ws, v.data(), p.data());

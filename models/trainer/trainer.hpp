@@ -21,11 +21,14 @@ struct TrainConfig {
   int style_epochs = 60;
   int style_batch = 16;
   float style_crop_prob = 0.5f;        // chance that a training sequence is a random contiguous crop
+  float style_switch_prob = 0.15f;      // chance that a sequence starts with another style (see README)
+  int style_crops = 1;                 // sequences drawn from each video per epoch (each its own crop)
   float style_input_dropout = 0.0f;    // on the snippet embeddings, training only (0: off, as shipped)
   float style_feature_dropout = 0.0f;  // on the classifier input, training only (0: off, as shipped)
   int action_epochs = 30;
   int action_batch = 256;
   int action_partners = 6;     // style videos paired with each content video
+  float action_input_noise = 0.0f;  // Gaussian noise on a_t, share of each component's spread (0: off)
   float lambda_style = 0.7f;   // weight of the style-snippet term (paper: 0.7)
   float attention_lambda = 0.01f;
   double lr = 1e-3;            // Adamax (paper)

@@ -73,7 +73,7 @@ TEST(ModelsBlob, BadCrcRefusedAndModelsUntouched) {  // BLOB-003
 TEST(ModelsBlob, UnknownVersionRefused) {  // BLOB-004
   auto m = random_models(4);
   auto b = float_blob(*m);
-  b[4] = 2;  // version 2
+  b[4] = 1;  // version 1: the action network of that format was not residual
   fix_crc(b);
   auto r = std::make_unique<nets::FloatModels>();
   EXPECT_EQ(nets::read_float_blob(b.data(), b.size(), *r), BlobStatus::kUnknownVersion);

@@ -83,3 +83,19 @@ TEST(FloatNetworks, ActionNetworkIsPiecewiseLinear) {
   fl::action_next(*net, ctx2, a2, next2);
   for (int k = 0; k < 7; ++k) EXPECT_NEAR(next2[k], 2 * next[k], 1e-5f);
 }
+
+TEST(FloatNetworks, ActionNetworkIsResidual) {  // MF-012: next = current + MLP 2's output
+  std::mt19937 rng(72);
+  auto net = std::make_unique<fl::ActionNetwork>();
+  fill(net->mlp2_a.w, rng, 0.12f);
+  float ctx[64], a[7], next[7];
+  for (float& x : ctx) x = std::uniform_real_distribution<float>(-1, 1)(rng);
+  for (int k = 0; k < 7; ++k) a[k] = 0.1f * static_cast<float>(k) - 0.3f;
+  // MLP 2's last layer all zero: the network holds the current action exactly.
+  fl::action_next(*net, ctx, a, next);
+  for (int k = 0; k < 7; ++k) EXPECT_EQ(next[k], a[k]) << k;
+  // Its bias alone: the action moves by exactly that bias.
+  for (int k = 0; k < 7; ++k) net->mlp2_b.b[static_cast<std::size_t>(k)] = 0.25f * static_cast<float>(k + 1);
+  fl::action_next(*net, ctx, a, next);
+  for (int k = 0; k < 7; ++k) EXPECT_FLOAT_EQ(next[k], a[k] + 0.25f * static_cast<float>(k + 1)) << k;
+}

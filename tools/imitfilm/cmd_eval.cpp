@@ -181,6 +181,9 @@ struct Results {
   std::array<Confusion, models::nets::kBaselineCount> conf{};
   Confusion conf_quant{};
   std::array<Mse, kS> mse_prop{}, mse_duan{}, mse_quant{};
+  // Persistence: a_{t+1} = a_t. A network no better than this has learnt nothing beyond
+  // "keep doing what the camera does" (the closed loop needs it to change the action).
+  std::array<Mse, kS> mse_hold{};
   long long quant_agree = 0, quant_total = 0;
   long long prefix_agree = 0, prefix_total = 0;  // every snippet prefix of every clip (growing demo)
   long long int_paths_compared = 0, int_paths_mismatch = 0;
@@ -324,6 +327,7 @@ int run(int argc, char** argv) {
       r.mse_prop[static_cast<std::size_t>(c.style)].add(pp.data(), a1);
       r.mse_duan[static_cast<std::size_t>(c.style)].add(pd.data(), a1);
       r.mse_quant[static_cast<std::size_t>(c.style)].add(pq.data(), a1);
+      r.mse_hold[static_cast<std::size_t>(c.style)].add(a, a1);
     }
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -340,6 +344,7 @@ int run(int argc, char** argv) {
     return n ? s / n : 0.0;
   };
   const double prop_avg = avg(r.mse_prop), duan_avg = avg(r.mse_duan), quant_avg = avg(r.mse_quant);
+  const double hold_avg = avg(r.mse_hold);
   const double agree = r.quant_total ? static_cast<double>(r.quant_agree) / static_cast<double>(r.quant_total) : 0.0;
   const double prefix_agree =
       r.prefix_total ? static_cast<double>(r.prefix_agree) / static_cast<double>(r.prefix_total) : 0.0;
@@ -380,15 +385,18 @@ int run(int argc, char** argv) {
     md << "\n";
     for (int b = 0; b < models::nets::kBaselineCount; ++b) md << "![" << names[b] << "](confusion_" << names[b] << ".png)\n";
     md << "\n## Action prediction (paper Table 3): MSE of w (rad/s), v, s\n\n";
-    md << "| style | proposed w | v | s | Duan et al. w | v | s |\n|---|---|---|---|---|---|---|\n";
+    md << "| style | proposed w | v | s | Duan et al. w | v | s | hold a_t w | v | s |\n|---|---|---|---|---|---|---|---|---|---|\n";
     for (int i = 0; i < kS; ++i) {
       const int s = kTableOrder[i];
-      std::snprintf(line, sizeof line, "| %s | %.4f | %.4f | %.4f | %.4f | %.4f | %.4f |\n", style_name(s), r.mse_prop[static_cast<std::size_t>(s)].mw(),
-                    r.mse_prop[static_cast<std::size_t>(s)].mv(), r.mse_prop[static_cast<std::size_t>(s)].ms(), r.mse_duan[static_cast<std::size_t>(s)].mw(),
-                    r.mse_duan[static_cast<std::size_t>(s)].mv(), r.mse_duan[static_cast<std::size_t>(s)].ms());
+      const auto& mp = r.mse_prop[static_cast<std::size_t>(s)];
+      const auto& mdn = r.mse_duan[static_cast<std::size_t>(s)];
+      const auto& mh = r.mse_hold[static_cast<std::size_t>(s)];
+      std::snprintf(line, sizeof line, "| %s | %.4f | %.4f | %.4f | %.4f | %.4f | %.4f | %.4f | %.4f | %.4f |\n", style_name(s), mp.mw(),
+                    mp.mv(), mp.ms(), mdn.mw(), mdn.mv(), mdn.ms(), mh.mw(), mh.mv(), mh.ms());
       md << line;
     }
-    std::snprintf(line, sizeof line, "\nMean over styles and (w, v, s): proposed %.5f, Duan et al. %.5f.\n\n![mse](action_mse.png)\n\n", prop_avg, duan_avg);
+    std::snprintf(line, sizeof line, "\nMean over styles and (w, v, s): proposed %.5f, Duan et al. %.5f, holding the current action %.5f.\n\n"
+                  "![mse](action_mse.png)\n\n", prop_avg, duan_avg, hold_avg);
     md << line;
     md << "## Quantised (int8, kernels/qnn) versus float\n\n";
     std::snprintf(line, sizeof line,
@@ -432,10 +440,12 @@ int run(int argc, char** argv) {
       j.key("proposed").begin_object().field("w", r.mse_prop[s].mw()).field("v", r.mse_prop[s].mv()).field("s", r.mse_prop[s].ms()).end_object();
       j.key("duan").begin_object().field("w", r.mse_duan[s].mw()).field("v", r.mse_duan[s].mv()).field("s", r.mse_duan[s].ms()).end_object();
       j.key("quantized").begin_object().field("w", r.mse_quant[s].mw()).field("v", r.mse_quant[s].mv()).field("s", r.mse_quant[s].ms()).end_object();
+      j.key("hold").begin_object().field("w", r.mse_hold[s].mw()).field("v", r.mse_hold[s].mv()).field("s", r.mse_hold[s].ms()).end_object();
       j.end_object();
     }
     j.end_array();
     j.field("mse_mean_proposed", prop_avg).field("mse_mean_duan", duan_avg).field("mse_mean_quantized", quant_avg);
+    j.field("mse_mean_hold", hold_avg);
     j.key("quantized").begin_object();
     j.field("style_top1_agreement", agree).field("prefix_top1_agreement", prefix_agree);
     j.field("prefixes", r.prefix_total).field("accuracy", accuracy(r.conf_quant));

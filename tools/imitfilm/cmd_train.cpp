@@ -45,6 +45,9 @@ const cli::OptionSpec kSpecs[] = {
     {"ae-epochs", cli::OptionKind::kValue, "autoencoder epochs (default: see models/trainer/README.md)"},
     {"style-epochs", cli::OptionKind::kValue, "style network epochs, for FG+BG+Att and each baseline"},
     {"action-epochs", cli::OptionKind::kValue, "action network epochs, for each loss"},
+    {"style-crops", cli::OptionKind::kValue, "sequences (random crops) per video and epoch for the style networks, 1-16"},
+    {"style-switch", cli::OptionKind::kValue, "share of style sequences that start with a stretch of another style, 0-1"},
+    {"action-noise", cli::OptionKind::kValue, "noise on the current action in action training, share of its spread, 0-1"},
 };
 
 bool write_bytes(const std::string& path, const std::vector<std::uint8_t>& b, std::size_t n) {
@@ -121,6 +124,18 @@ int run(int argc, char** argv) {
     cfg.ae_epochs = static_cast<int>(ae);
     cfg.style_epochs = static_cast<int>(st);
     cfg.action_epochs = static_cast<int>(ac);
+    long long crops = cfg.style_crops;
+    if (!args.get_int("style-crops", crops)) return cli::fail(cli::kExitUsage, kName, "%s", args.error());
+    if (crops < 1 || crops > 16) return cli::fail(cli::kExitUsage, kName, "--style-crops must be 1-16, got %lld", crops);
+    cfg.style_crops = static_cast<int>(crops);
+    double sw = cfg.style_switch_prob;
+    if (!args.get_double("style-switch", sw)) return cli::fail(cli::kExitUsage, kName, "%s", args.error());
+    if (!(sw >= 0.0 && sw <= 1.0)) return cli::fail(cli::kExitUsage, kName, "--style-switch must be 0-1, got %g", sw);
+    cfg.style_switch_prob = static_cast<float>(sw);
+    double noise = cfg.action_input_noise;
+    if (!args.get_double("action-noise", noise)) return cli::fail(cli::kExitUsage, kName, "%s", args.error());
+    if (!(noise >= 0.0 && noise <= 1.0)) return cli::fail(cli::kExitUsage, kName, "--action-noise must be 0-1, got %g", noise);
+    cfg.action_input_noise = static_cast<float>(noise);
   }
   models::trainer::TrainReport rep;
   std::unique_ptr<models::nets::FloatModels> m;
@@ -168,6 +183,7 @@ int run(int argc, char** argv) {
     j.begin_object();
     j.field("data", data).field("seed", seed).field("tiny", args.has("tiny"));
     j.field("ae_epochs", cfg.ae_epochs).field("style_epochs", cfg.style_epochs).field("action_epochs", cfg.action_epochs);
+    j.field("style_crops", cfg.style_crops).field("action_noise", cfg.action_input_noise).field("style_switch", cfg.style_switch_prob);
     j.key("data_digest").value(static_cast<unsigned long long>(ds.digest));
     j.field("train_clips", static_cast<long long>(train.size())).field("train_videos_with_flips", rep.train_videos);
     j.field("train_snippets_with_flips", rep.train_snippets).field("action_tuples", rep.action_tuples);
