@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "kernels/qnn/elementwise.hpp"
@@ -67,6 +68,26 @@ RandomLstm random_lstm(std::mt19937& rng, std::size_t in, std::size_t hidden) {
   return l;
 }
 
+// Runs the sequence on the scalar reference, then on every other available path, and requires the
+// same hidden outputs and the same final cell state, bit for bit. `what` names the case on failure.
+void expect_every_path_matches_scalar(const RandomLstm& l, const std::vector<std::int8_t>& xs, std::size_t steps,
+                                      const std::string& what) {
+  const std::size_t in = l.p.in, hidden = l.p.hidden;
+  qnn::Lstm ref;
+  ASSERT_EQ(ref.configure(l.p, g_ref.memory(), qnn::Path::kScalar), qnn::Status::kOk);
+  std::vector<std::int8_t> want(steps * hidden);
+  ASSERT_EQ(ref.run_sequence(xs.data(), steps, in, want.data()), qnn::Status::kOk);
+  const std::vector<std::int16_t> want_c(ref.cell_state(), ref.cell_state() + hidden);
+  for (qnn::Path path : qnn::test::paths()) {
+    qnn::Lstm alt;
+    ASSERT_EQ(alt.configure(l.p, g_alt.memory(), path), qnn::Status::kOk);
+    std::vector<std::int8_t> got(steps * hidden);
+    ASSERT_EQ(alt.run_sequence(xs.data(), steps, in, got.data()), qnn::Status::kOk);
+    ASSERT_EQ(got, want) << qnn::path_name(path) << " " << what;
+    ASSERT_EQ(std::vector<std::int16_t>(alt.cell_state(), alt.cell_state() + hidden), want_c) << qnn::path_name(path) << " " << what;
+  }
+}
+
 }  // namespace
 
 TEST(QnnLstm, AllPathsBitIdenticalOverSequences) {
@@ -78,19 +99,7 @@ TEST(QnnLstm, AllPathsBitIdenticalOverSequences) {
     constexpr std::size_t kSteps = 12;
     std::vector<std::int8_t> xs(kSteps * in);
     for (auto& v : xs) v = static_cast<std::int8_t>(qnn::test::rand_int_ext(rng, -128, 127));
-    qnn::Lstm ref;
-    ASSERT_EQ(ref.configure(l.p, g_ref.memory(), qnn::Path::kScalar), qnn::Status::kOk);
-    std::vector<std::int8_t> want(kSteps * hidden);
-    ASSERT_EQ(ref.run_sequence(xs.data(), kSteps, in, want.data()), qnn::Status::kOk);
-    std::vector<std::int16_t> want_c(ref.cell_state(), ref.cell_state() + hidden);
-    for (qnn::Path path : qnn::test::paths()) {
-      qnn::Lstm alt;
-      ASSERT_EQ(alt.configure(l.p, g_alt.memory(), path), qnn::Status::kOk);
-      std::vector<std::int8_t> got(kSteps * hidden);
-      ASSERT_EQ(alt.run_sequence(xs.data(), kSteps, in, got.data()), qnn::Status::kOk);
-      ASSERT_EQ(got, want) << qnn::path_name(path) << " trial " << trial;
-      ASSERT_EQ(std::vector<std::int16_t>(alt.cell_state(), alt.cell_state() + hidden), want_c);
-    }
+    expect_every_path_matches_scalar(l, xs, kSteps, "trial " + std::to_string(trial));
   }
 }
 
@@ -267,19 +276,7 @@ TEST(QnnLstm, AllPathsBitIdenticalOnEveryCellShiftAndTail) {
       constexpr std::size_t kSteps = 6;
       std::vector<std::int8_t> xs(kSteps * in);
       for (auto& v : xs) v = static_cast<std::int8_t>(qnn::test::rand_int_ext(rng, -128, 127));
-      qnn::Lstm ref;
-      ASSERT_EQ(ref.configure(l.p, g_ref.memory(), qnn::Path::kScalar), qnn::Status::kOk);
-      std::vector<std::int8_t> want(kSteps * hidden);
-      ASSERT_EQ(ref.run_sequence(xs.data(), kSteps, in, want.data()), qnn::Status::kOk);
-      const std::vector<std::int16_t> want_c(ref.cell_state(), ref.cell_state() + hidden);
-      for (qnn::Path path : qnn::test::paths()) {
-        qnn::Lstm alt;
-        ASSERT_EQ(alt.configure(l.p, g_alt.memory(), path), qnn::Status::kOk);
-        std::vector<std::int8_t> got(kSteps * hidden);
-        ASSERT_EQ(alt.run_sequence(xs.data(), kSteps, in, got.data()), qnn::Status::kOk);
-        ASSERT_EQ(got, want) << qnn::path_name(path) << " hidden " << hidden << " k " << k;
-        ASSERT_EQ(std::vector<std::int16_t>(alt.cell_state(), alt.cell_state() + hidden), want_c);
-      }
+      expect_every_path_matches_scalar(l, xs, kSteps, "hidden " + std::to_string(hidden) + " k " + std::to_string(k));
     }
   }
 }
