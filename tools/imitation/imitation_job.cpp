@@ -1,5 +1,8 @@
 #include "tools/imitation/imitation_job.hpp"
 
+#include <unistd.h>
+
+#include <cerrno>
 #include <chrono>
 #include <cstdio>
 #include <cstring>
@@ -43,6 +46,10 @@ DemoInput load_demo(const std::string& path, const double* box) {
     return d;
   }
   if (box == nullptr) throw std::runtime_error("a demo video needs the subject's first box: --box x,y,w,h");
+  // Checked before OpenCV sees it: its backends print their own warnings for a missing file first.
+  if (::access(path.c_str(), R_OK) != 0) {
+    throw std::runtime_error("cannot read the video '" + path + "': " + std::strerror(errno));
+  }
   cv::VideoCapture cap(path);
   if (!cap.isOpened()) throw std::runtime_error("cannot read the video '" + path + "' (missing, or a format OpenCV cannot decode)");
   cv::Mat bgr, grey;
