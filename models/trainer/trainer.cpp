@@ -527,6 +527,11 @@ ActionNet train_action(ActionTuples& d, bool style_term, const TrainConfig& cfg,
   // off from what the observation shows. Per component, a share of that component's spread.
   const Tensor noise_sd = cfg.action_input_noise > 0.0f ? torch::cat({ac, as}, 0).std(0, true, true) * cfg.action_input_noise
                                                         : torch::zeros({1, static_cast<std::int64_t>(kActionDim)});
+  // Per-component weights of the error (1 each: the paper's plain norm). s changes by a few hundredths
+  // per snippet while v's components change by tenths, so the norm hardly sees s.
+  std::vector<float> wv(kActionDim, 1.0f);
+  wv[kActionDim - 1] = cfg.action_s_weight;
+  const Tensor weights = torch::from_blob(wv.data(), {1, static_cast<std::int64_t>(kActionDim)}, torch::kFloat32).clone();
   for (int ep = 1; ep <= cfg.action_epochs; ++ep) {
     std::shuffle(idx.begin(), idx.end(), rng);
     double sum = 0.0;
@@ -540,10 +545,10 @@ ActionNet train_action(ActionTuples& d, bool style_term, const TrainConfig& cfg,
       const auto noisy = [&](const Tensor& a) {
         return cfg.action_input_noise > 0.0f ? a + torch::randn_like(a) * noise_sd : a;
       };
-      Tensor loss = (net->next(ctx, noisy(ac.index_select(0, bi))) - ac1.index_select(0, bi)).norm(2, {1}).mean();
+      Tensor loss = (weights * (net->next(ctx, noisy(ac.index_select(0, bi))) - ac1.index_select(0, bi))).norm(2, {1}).mean();
       if (style_term) {
         loss = loss + cfg.lambda_style *
-                          (net->next(ctx, noisy(as.index_select(0, bi))) - as1.index_select(0, bi)).norm(2, {1}).mean();
+                          (weights * (net->next(ctx, noisy(as.index_select(0, bi))) - as1.index_select(0, bi))).norm(2, {1}).mean();
       }
       opt.zero_grad();
       loss.backward();

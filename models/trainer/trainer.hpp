@@ -29,6 +29,7 @@ struct TrainConfig {
   int action_batch = 256;
   int action_partners = 6;     // style videos paired with each content video
   float action_input_noise = 0.0f;  // Gaussian noise on a_t, share of each component's spread (0: off)
+  float action_s_weight = 1.0f;     // weight of s's error in the action loss (1: the paper's norm)
   float lambda_style = 0.7f;   // weight of the style-snippet term (paper: 0.7)
   float attention_lambda = 0.01f;
   double lr = 1e-3;            // Adamax (paper)

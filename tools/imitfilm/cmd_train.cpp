@@ -47,6 +47,7 @@ const cli::OptionSpec kSpecs[] = {
     {"action-epochs", cli::OptionKind::kValue, "action network epochs, for each loss"},
     {"style-crops", cli::OptionKind::kValue, "sequences (random crops) per video and epoch for the style networks, 1-16"},
     {"style-switch", cli::OptionKind::kValue, "share of style sequences that start with a stretch of another style, 0-1"},
+    {"action-s-weight", cli::OptionKind::kValue, "weight of the on-screen height s in the action loss, 0.1-100 (default 1)"},
     {"action-noise", cli::OptionKind::kValue, "noise on the current action in action training, share of its spread, 0-1"},
 };
 
@@ -132,6 +133,12 @@ int run(int argc, char** argv) {
     if (!args.get_double("style-switch", sw)) return cli::fail(cli::kExitUsage, kName, "%s", args.error());
     if (!(sw >= 0.0 && sw <= 1.0)) return cli::fail(cli::kExitUsage, kName, "--style-switch must be 0-1, got %g", sw);
     cfg.style_switch_prob = static_cast<float>(sw);
+    double sweight = cfg.action_s_weight;
+    if (!args.get_double("action-s-weight", sweight)) return cli::fail(cli::kExitUsage, kName, "%s", args.error());
+    if (!(sweight >= 0.1 && sweight <= 100.0)) {
+      return cli::fail(cli::kExitUsage, kName, "--action-s-weight must be 0.1-100, got %g", sweight);
+    }
+    cfg.action_s_weight = static_cast<float>(sweight);
     double noise = cfg.action_input_noise;
     if (!args.get_double("action-noise", noise)) return cli::fail(cli::kExitUsage, kName, "%s", args.error());
     if (!(noise >= 0.0 && noise <= 1.0)) return cli::fail(cli::kExitUsage, kName, "--action-noise must be 0-1, got %g", noise);
@@ -183,7 +190,7 @@ int run(int argc, char** argv) {
     j.begin_object();
     j.field("data", data).field("seed", seed).field("tiny", args.has("tiny"));
     j.field("ae_epochs", cfg.ae_epochs).field("style_epochs", cfg.style_epochs).field("action_epochs", cfg.action_epochs);
-    j.field("style_crops", cfg.style_crops).field("action_noise", cfg.action_input_noise).field("style_switch", cfg.style_switch_prob);
+    j.field("style_crops", cfg.style_crops).field("action_noise", cfg.action_input_noise).field("style_switch", cfg.style_switch_prob).field("action_s_weight", cfg.action_s_weight);
     j.key("data_digest").value(static_cast<unsigned long long>(ds.digest));
     j.field("train_clips", static_cast<long long>(train.size())).field("train_videos_with_flips", rep.train_videos);
     j.field("train_snippets_with_flips", rep.train_snippets).field("action_tuples", rep.action_tuples);
