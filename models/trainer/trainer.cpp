@@ -299,7 +299,6 @@ struct StyleBatch {
   Tensor fg, bg, mask, len, y, inv_t;
 };
 
-// Pads the chosen (possibly cropped) sequences to the longest one.
 // A lead-in: snippets [s0, s1) of another video, played before a training sequence (video < 0: none).
 struct LeadIn {
   std::int64_t video = -1;
@@ -307,6 +306,7 @@ struct LeadIn {
   int length() const { return video < 0 ? 0 : s1 - s0; }
 };
 
+// Pads the chosen (possibly cropped, possibly led in) sequences to the longest one.
 StyleBatch make_style_batch(const std::vector<VideoEmbeddings>& vids, const std::vector<std::int64_t>& pick,
                             const std::vector<std::pair<int, int>>& ranges, const std::vector<LeadIn>& leads) {
   std::int64_t tmax = 0;
