@@ -63,6 +63,24 @@ std::int8_t quantize(float x, float scale, std::int32_t zp) {
   return static_cast<std::int8_t>(q < -128.0 ? -128.0 : (q > 127.0 ? 127.0 : q));
 }
 
+// One layer's configure() result, by name, so a refusal says which layer.
+struct LayerStep {
+  const char* name;
+  qnn::Status st;
+};
+// False (and the first refused layer's name and status) unless every layer configured.
+template <std::size_t N>
+bool all_configured(const LayerStep (&steps)[N], const char*& failed_layer, qnn::Status& status) {
+  for (const LayerStep& s : steps) {
+    if (s.st != qnn::Status::kOk) {
+      failed_layer = s.name;
+      status = s.st;
+      return false;
+    }
+  }
+  return true;
+}
+
 }  // namespace
 
 const char* to_string(IntStatus s) {
@@ -95,11 +113,7 @@ IntStatus IntNetworks::configure(const QuantModels& q, qnn::Path path) {
       return IntStatus::kLayerRefused;
     }
   }
-  struct Step {
-    const char* name;
-    qnn::Status st;
-  };
-  const Step steps[] = {
+  const LayerStep steps[] = {
       {"fg_enc", fg_enc_.configure(lstm_params(q.fg_enc), fg_enc_buf_.memory(), path)},
       {"bg_enc", bg_enc_.configure(lstm_params(q.bg_enc), bg_enc_buf_.memory(), path)},
       {"style_fg", style_fg_.configure(lstm_params(q.style_fg), style_fg_buf_.memory(), path)},
@@ -107,22 +121,17 @@ IntStatus IntNetworks::configure(const QuantModels& q, qnn::Path path) {
       {"att_fg", att_fg_.configure(att_params(q.att_fg), att_fg_buf_.memory(), path)},
       {"att_bg", att_bg_.configure(att_params(q.att_bg), att_bg_buf_.memory(), path)},
       {"cls", cls_.configure(fc_params(q.cls), cls_buf_.memory(), path)},
-      {"m1a", m1a_.configure(fc_params(q.m1a), m1a_buf_.memory(), path)},
-      {"m1b", m1b_.configure(fc_params(q.m1b), m1b_buf_.memory(), path)},
-      {"m2a", m2a_.configure(fc_params(q.m2a), m2a_buf_.memory(), path)},
-      {"m2b", m2b_.configure(fc_params(q.m2b), m2b_buf_.memory(), path)},
   };
-  for (const Step& s : steps) {
-    if (s.st != qnn::Status::kOk) {
-      failed_layer_ = s.name;
-      layer_status_ = s.st;
-      return IntStatus::kLayerRefused;
-    }
-  }
+  if (!all_configured(steps, failed_layer_, layer_status_)) return IntStatus::kLayerRefused;
   // The runtime's chaining assumptions: classifier and action outputs are int16.
-  if (cls_.output_type() != qnn::OutputType::kInt16 || m2b_.output_type() != qnn::OutputType::kInt16) {
-    failed_layer_ = cls_.output_type() != qnn::OutputType::kInt16 ? "cls" : "m2b";
+  if (cls_.output_type() != qnn::OutputType::kInt16) {
+    failed_layer_ = "cls";
     layer_status_ = qnn::Status::kActivationRange;
+    return IntStatus::kLayerRefused;
+  }
+  if (action_.configure(q, path) != IntStatus::kOk) {
+    failed_layer_ = action_.failed_layer();
+    layer_status_ = action_.layer_status();
     return IntStatus::kLayerRefused;
   }
   io_ = q.io;
@@ -174,6 +183,48 @@ IntStatus IntNetworks::style(const std::int8_t* fg_emb, const std::int8_t* bg_em
 IntStatus IntNetworks::action(const std::int8_t* v, const std::int8_t* fg_emb, const std::int8_t* bg_emb,
                               const float* current, float* next) {
   if (!configured_) return IntStatus::kNotConfigured;
+  return action_.action(v, fg_emb, bg_emb, current, next);
+}
+
+IntStatus IntActionNet::configure(const QuantModels& q, qnn::Path path) {
+  configured_ = false;
+  // MLP 1 reads [v, FG emb, BG emb] as the shipped encoders and style network write them: one int8
+  // tensor of scale 1/128, zero point 0 (models/nets/README.md, "Integer chaining"). A network
+  // quantised for any other input scale would misread them.
+  const float h = q.io[kIoHScale], hz = q.io[kIoHZp], cs = q.io[kIoCtxScale], cz = q.io[kIoCtxZp],
+              as = q.io[kIoActionScale];
+  if (!(h == 1.0f / 128.0f && hz == 0.0f) || !std::isfinite(cs) || !(cs > 0.0f) || !std::isfinite(as) ||
+      !(as > 0.0f) || !std::isfinite(cz) || cz != std::round(cz) || cz < -128.0f || cz > 127.0f ||
+      q.m1a.meta[kFcInZp] != 0) {
+    failed_layer_ = "io";
+    layer_status_ = qnn::Status::kScaleNotPositive;
+    return IntStatus::kLayerRefused;
+  }
+  const LayerStep steps[] = {
+      {"m1a", m1a_.configure(fc_params(q.m1a), m1a_buf_.memory(), path)},
+      {"m1b", m1b_.configure(fc_params(q.m1b), m1b_buf_.memory(), path)},
+      {"m2a", m2a_.configure(fc_params(q.m2a), m2a_buf_.memory(), path)},
+      {"m2b", m2b_.configure(fc_params(q.m2b), m2b_buf_.memory(), path)},
+  };
+  if (!all_configured(steps, failed_layer_, layer_status_)) return IntStatus::kLayerRefused;
+  // The runtime's chaining assumption: the action's change is an int16 output.
+  if (m2b_.output_type() != qnn::OutputType::kInt16) {
+    failed_layer_ = "m2b";
+    layer_status_ = qnn::Status::kActivationRange;
+    return IntStatus::kLayerRefused;
+  }
+  ctx_scale_ = cs;
+  ctx_zp_ = static_cast<std::int32_t>(cz);
+  action_scale_ = as;
+  layer_status_ = qnn::Status::kOk;
+  failed_layer_ = "";
+  configured_ = true;
+  return IntStatus::kOk;
+}
+
+IntStatus IntActionNet::action(const std::int8_t* v, const std::int8_t* fg_emb, const std::int8_t* bg_emb,
+                               const float* current, float* next) {
+  if (!configured_) return IntStatus::kNotConfigured;
   for (std::size_t k = 0; k < kActionDim; ++k)
     if (!std::isfinite(current[k])) return IntStatus::kBadInput;
   for (std::size_t k = 0; k < kStyleFeature; ++k) ctx_in_[k] = v[k];
@@ -181,15 +232,13 @@ IntStatus IntNetworks::action(const std::int8_t* v, const std::int8_t* fg_emb, c
   for (std::size_t k = 0; k < kBgEmbedding; ++k) ctx_in_[kStyleFeature + kFgEmbedding + k] = bg_emb[k];
   m1a_.run(ctx_in_.data(), hid1_.data());
   m1b_.run(hid1_.data(), act_in_.data());  // context lands in the first 64 entries of MLP 2's input
-  const float s = io_[kIoCtxScale];
-  const auto zp = static_cast<std::int32_t>(io_[kIoCtxZp]);
-  for (std::size_t k = 0; k < kActionDim; ++k) act_in_[kContextDim + k] = quantize(current[k], s, zp);
+  for (std::size_t k = 0; k < kActionDim; ++k) act_in_[kContextDim + k] = quantize(current[k], ctx_scale_, ctx_zp_);
   m2a_.run(act_in_.data(), hid2_.data());
   std::array<std::int16_t, kActionDim> out{};
   m2b_.run(hid2_.data(), out.data());
   // MLP 2 gives the change of the action; it is added to the exact (float) current action, not to
   // its int8 copy on MLP 2's input, so the step keeps the input's precision.
-  for (std::size_t k = 0; k < kActionDim; ++k) next[k] = current[k] + static_cast<float>(out[k]) * io_[kIoActionScale];
+  for (std::size_t k = 0; k < kActionDim; ++k) next[k] = current[k] + static_cast<float>(out[k]) * action_scale_;
   return IntStatus::kOk;
 }
 

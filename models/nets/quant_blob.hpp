@@ -19,4 +19,16 @@ blob::BlobStatus write_quant_blob(QuantModels& m, std::uint64_t data_digest, std
 blob::BlobStatus read_quant_blob(const std::uint8_t* data, std::size_t size, QuantModels& m,
                                  blob::BlobHeader* header = nullptr);
 
+// The action network alone (NETS-011; film/app's action-network override, models/trainer/scratch):
+// a blob of kind kQuantized with only the tensors of for_each_action_tensor. By convention its
+// data_digest names the models whose encoders and style network it works with (the shipped
+// blob's data_digest), its seed the seed it was trained with.
+std::size_t quant_action_blob_capacity();
+blob::BlobStatus write_quant_action_blob(QuantModels& m, std::uint64_t models_digest, std::uint64_t seed,
+                                         std::uint8_t* buffer, std::size_t capacity, std::size_t& size);
+// Copies only the action tensors into m (the others are untouched); refuses like read_quant_blob,
+// before it copies anything. A full quantised blob is accepted too (its action network).
+blob::BlobStatus read_quant_action_blob(const std::uint8_t* data, std::size_t size, QuantModels& m,
+                                        blob::BlobHeader* header = nullptr);
+
 }  // namespace imitfilm::models::nets

@@ -119,6 +119,18 @@ void visit(F& f, const char* pre, QAtt<H>& l) {
 }
 }  // namespace detail
 
+// The action network's tensors alone (NETS-011): q.m1a, q.m1b, q.m2a, q.m2b and q.io, the tail of
+// the full table below with the very names and shapes, so an action blob is a subset of a full
+// quantised blob (a full blob read as an action blob gives its action network).
+template <class F>
+void for_each_action_tensor(QuantModels& m, F&& f) {
+  detail::visit(f, "q.m1a", m.m1a);
+  detail::visit(f, "q.m1b", m.m1b);
+  detail::visit(f, "q.m2a", m.m2a);
+  detail::visit(f, "q.m2b", m.m2b);
+  f("q.io", QType::kF32, static_cast<void*>(m.io.data()), static_cast<std::uint32_t>(kIoCount), 1u);
+}
+
 // Calls f(name, QType, void* data, dim0, dim1) for every tensor, always in the same order.
 template <class F>
 void for_each_tensor(QuantModels& m, F&& f) {
@@ -129,11 +141,7 @@ void for_each_tensor(QuantModels& m, F&& f) {
   detail::visit(f, "q.att_fg", m.att_fg);
   detail::visit(f, "q.att_bg", m.att_bg);
   detail::visit(f, "q.cls", m.cls);
-  detail::visit(f, "q.m1a", m.m1a);
-  detail::visit(f, "q.m1b", m.m1b);
-  detail::visit(f, "q.m2a", m.m2a);
-  detail::visit(f, "q.m2b", m.m2b);
-  f("q.io", QType::kF32, static_cast<void*>(m.io.data()), static_cast<std::uint32_t>(kIoCount), 1u);
+  for_each_action_tensor(m, f);
 }
 
 }  // namespace imitfilm::models::nets

@@ -13,6 +13,7 @@
 
 #include "models/trainer/dtw.hpp"
 #include "models/trainer/embed.hpp"
+#include "models/trainer/scratch.hpp"
 
 namespace imitfilm::models::trainer {
 
@@ -591,6 +592,32 @@ void export_style(StyleNet& n, nets::FloatModels& m, StyleKind kind) {
 }
 
 }  // namespace
+
+double fit_scratch_action(const ScratchTuples& t, const ScratchConfig& cfg, fl::ActionNetwork& out, double& initial_loss) {
+  if (t.n < 1 || t.v.size() != kStyleFeature) throw std::runtime_error("scratch: no training tuples");
+  torch::set_num_threads(std::max(1, cfg.threads));
+  torch::manual_seed(cfg.seed);  // the random initial weights (libtorch's default Linear init)
+  ActionNet net;
+  Adamax opt(net->parameters(), cfg.lr);
+  const std::int64_t n = t.n;
+  std::vector<float> v(t.v), fg(t.fg), bg(t.bg), a(t.a), a1(t.a1);
+  const Tensor vt = to_tensor(v, 1, kStyleFeature).expand({n, static_cast<std::int64_t>(kStyleFeature)});
+  const Tensor x = torch::cat({vt, to_tensor(fg, n, kFgEmbedding), to_tensor(bg, n, kBgEmbedding)}, 1);
+  const Tensor at = to_tensor(a, n, kActionDim), at1 = to_tensor(a1, n, kActionDim);
+  // Full batch (a segment has tens of tuples): no shuffling, so the seed alone decides the result.
+  double loss_v = 0.0;
+  for (int step = 0; step <= cfg.steps; ++step) {
+    Tensor loss = (net->next(net->context(x), at) - at1).norm(2, {1}).mean();
+    loss_v = loss.item<double>();
+    if (step == 0) initial_loss = loss_v;
+    if (step == cfg.steps) break;  // the loss of the weights exported
+    opt.zero_grad();
+    loss.backward();
+    opt.step();
+  }
+  export_action(net, out);
+  return loss_v;
+}
 
 TrainConfig tiny_config(std::uint64_t seed) {
   TrainConfig c;

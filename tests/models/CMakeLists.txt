@@ -20,6 +20,13 @@ if(NOT CMAKE_CROSSCOMPILING AND TARGET imitfilm_trainer)
     TIMEOUT 600)
 endif()
 
+# TRN-030..TRN-033: the scratch baseline's trainer on a tiny synthetic segment (a few seconds).
+if(NOT CMAKE_CROSSCOMPILING AND TARGET imitfilm_trainer)
+  imitfilm_add_gtest(models_scratch_tests
+    SOURCES scratch_test.cpp
+    LIBS imitfilm_trainer)
+endif()
+
 # The shipped weights as the flight binary links them (generated constant arrays).
 if(TARGET imitfilm_models_weights)
   imitfilm_add_gtest(models_weights_tests

@@ -1,5 +1,6 @@
 // models/nets integer runtime (NETS-020..NETS-024, NETS-030) on synthetic weights: every kernel path
 // gives the same bits, bad parameters are refused, and the int8 networks follow the float reference.
+// NETS-011 / NETS-025: the action network alone (IntActionNet) from an action blob.
 
 #include <gtest/gtest.h>
 
@@ -7,9 +8,11 @@
 #include <cstring>
 #include <memory>
 #include <random>
+#include <vector>
 
 #include "models/nets/float_models.hpp"
 #include "models/nets/int_networks.hpp"
+#include "models/nets/quant_blob.hpp"
 #include "models/nets/quantize_models.hpp"
 
 namespace {
@@ -131,6 +134,67 @@ TEST(ModelsIntNets, BadParametersAndInputsRefused) {  // NETS-023
   std::array<float, kStyleClasses> l{};
   EXPECT_EQ(n->style(fe.data(), fe.data(), 0, v.data(), l.data()), nets::IntStatus::kZeroSteps);
   EXPECT_EQ(n->style(fe.data(), fe.data(), kMaxStyleSteps + 1, v.data(), l.data()), nets::IntStatus::kTooManySteps);
+}
+
+TEST(ModelsIntNets, ActionNetAloneFromAnActionBlobGivesTheSameBits) {  // NETS-011, NETS-025
+  Fixture fx;
+  auto whole = std::make_unique<nets::IntNetworks>();
+  ASSERT_EQ(whole->configure(*fx.q), nets::IntStatus::kOk);
+  // The action tensors alone round-trip; a full blob read as an action blob gives the same tensors.
+  std::vector<std::uint8_t> ab(nets::quant_action_blob_capacity()), fb(nets::quant_blob_capacity());
+  std::size_t an = 0, fn = 0;
+  ASSERT_EQ(nets::write_quant_action_blob(*fx.q, 77, 5, ab.data(), ab.size(), an), blob::BlobStatus::kOk);
+  ASSERT_EQ(nets::write_quant_blob(*fx.q, 77, 5, fb.data(), fb.size(), fn), blob::BlobStatus::kOk);
+  EXPECT_LT(an, fn / 2);
+  auto from_action = std::make_unique<nets::QuantModels>();
+  auto from_full = std::make_unique<nets::QuantModels>();
+  blob::BlobHeader h;
+  ASSERT_EQ(nets::read_quant_action_blob(ab.data(), an, *from_action, &h), blob::BlobStatus::kOk);
+  EXPECT_EQ(h.data_digest, 77u);
+  ASSERT_EQ(nets::read_quant_action_blob(fb.data(), fn, *from_full, nullptr), blob::BlobStatus::kOk);
+  EXPECT_EQ(from_action->m1a.w, fx.q->m1a.w);
+  EXPECT_EQ(from_action->m2b.bias, fx.q->m2b.bias);
+  EXPECT_EQ(from_action->io, fx.q->io);
+  EXPECT_EQ(from_full->m2a.w, fx.q->m2a.w);
+  // ... but an action blob is not a whole model blob, and nothing is copied from a refused one.
+  auto whole_q = std::make_unique<nets::QuantModels>();
+  EXPECT_EQ(nets::read_quant_blob(ab.data(), an, *whole_q, nullptr), blob::BlobStatus::kMissingTensor);
+  std::vector<std::uint8_t> bad(ab.begin(), ab.begin() + static_cast<long>(an));
+  bad[an / 2] ^= 1;
+  auto untouched = std::make_unique<nets::QuantModels>();
+  EXPECT_EQ(nets::read_quant_action_blob(bad.data(), an, *untouched, nullptr), blob::BlobStatus::kBadCrc);
+  EXPECT_EQ(untouched->m1a.w[0], 0);
+  // The action network alone computes the very bits of IntNetworks::action on every path.
+  std::array<std::int8_t, kStyleFeature> v{};
+  std::array<std::int8_t, kFgEmbedding> fe{};
+  std::array<std::int8_t, kBgEmbedding> be{};
+  for (std::size_t i = 0; i < v.size(); ++i) v[i] = static_cast<std::int8_t>(static_cast<int>(i * 13 % 200) - 100);
+  ASSERT_EQ(whole->encode_fg(fx.fg.data(), fe.data()), nets::IntStatus::kOk);
+  ASSERT_EQ(whole->encode_bg(fx.bg.data(), be.data()), nets::IntStatus::kOk);
+  const float a[kActionDim] = {0.1f, -0.2f, 0.05f, 0.7f, 0.7f, 0.0f, 0.3f};
+  std::array<float, kActionDim> want{}, got{};
+  ASSERT_EQ(whole->action(v.data(), fe.data(), be.data(), a, want.data()), nets::IntStatus::kOk);
+  qnn::Path paths[qnn::kPathCount];
+  const std::size_t np = qnn::available_paths(paths, qnn::kPathCount);
+  for (std::size_t p = 0; p < np; ++p) {
+    if (paths[p] == qnn::Path::kCuda) continue;
+    auto net = std::make_unique<nets::IntActionNet>();
+    EXPECT_EQ(net->action(v.data(), fe.data(), be.data(), a, got.data()), nets::IntStatus::kNotConfigured);
+    ASSERT_EQ(net->configure(*from_action, paths[p]), nets::IntStatus::kOk) << net->failed_layer();
+    ASSERT_EQ(net->action(v.data(), fe.data(), be.data(), a, got.data()), nets::IntStatus::kOk);
+    EXPECT_EQ(got, want) << qnn::path_name(paths[p]);
+  }
+  // Refused: another hidden-state quantisation than the shipped encoders' (1/128, 0), a bad layer.
+  auto net = std::make_unique<nets::IntActionNet>();
+  from_action->io[nets::kIoHScale] = 1.0f / 64.0f;
+  EXPECT_EQ(net->configure(*from_action), nets::IntStatus::kLayerRefused);
+  EXPECT_STREQ(net->failed_layer(), "io");
+  from_action->io[nets::kIoHScale] = 1.0f / 128.0f;
+  from_action->m2b.w[1] = -128;
+  EXPECT_EQ(net->configure(*from_action), nets::IntStatus::kLayerRefused);
+  EXPECT_STREQ(net->failed_layer(), "m2b");
+  const float nan_a[kActionDim] = {NAN, 0, 0, 0, 0, 0, 0};
+  EXPECT_EQ(net->action(v.data(), fe.data(), be.data(), nan_a, got.data()), nets::IntStatus::kNotConfigured);
 }
 
 }  // namespace
