@@ -6,6 +6,7 @@
 
 #include "hal/can/dronecan/messages.hpp"
 #include "hal/dji/wire.hpp"
+#include "models/nets/quant_blob.hpp"
 #include "models/weights/shipped.hpp"
 
 namespace imitfilm::film::app {
@@ -38,6 +39,21 @@ const char* to_string(FilmAppStatus s) {
       return "the style file was made with other models (model digest differs): make it again with `imitfilm style`";
     case FilmAppStatus::kFrontEndRefused: return "the perception front end refused its configuration";
     case FilmAppStatus::kScheduleMismatch: return "the board's task table does not list the film app's tasks in order";
+    case FilmAppStatus::kActionOverrideRefused:
+      return "the substitute action networks were refused (see action_override_status())";
+  }
+  return "unknown";
+}
+
+const char* to_string(ActionOverrideStatus s) {
+  switch (s) {
+    case ActionOverrideStatus::kOk: return "ok";
+    case ActionOverrideStatus::kBadCount:
+      return "the action-network override needs one network, or one per style-file segment";
+    case ActionOverrideStatus::kBadBlob: return "an override blob is missing, damaged or not a quantised action network";
+    case ActionOverrideStatus::kOtherModels:
+      return "an override action network was made for other models (data digest differs from the shipped models)";
+    case ActionOverrideStatus::kLayerRefused: return "an override action network's layers were refused by the integer runtime";
   }
   return "unknown";
 }
@@ -135,6 +151,27 @@ void FilmApp::reset_state() {
   stats_ = {};
 }
 
+ActionOverrideStatus FilmApp::configure_override(const ActionNetOverride& o, std::size_t n_segments,
+                                                std::uint64_t models_digest) {
+  override_entry_ = 0;
+  override_blob_status_ = models::blob::BlobStatus::kOk;
+  if (o.count == 0 || o.count > kMaxSegments || (o.count != 1 && o.count != n_segments)) {
+    return ActionOverrideStatus::kBadCount;
+  }
+  static models::nets::QuantModels q;  // ~150 KiB, init only
+  for (std::size_t i = 0; i < o.count; ++i) {
+    override_entry_ = i;
+    models::blob::BlobHeader h;
+    override_blob_status_ = o.blob[i] == nullptr ? models::blob::BlobStatus::kTooSmall
+                                                 : models::nets::read_quant_action_blob(o.blob[i], o.size[i], q, &h);
+    if (override_blob_status_ != models::blob::BlobStatus::kOk) return ActionOverrideStatus::kBadBlob;
+    if (h.data_digest != models_digest) return ActionOverrideStatus::kOtherModels;
+    if (override_nets_[i].configure(q) != models::nets::IntStatus::kOk) return ActionOverrideStatus::kLayerRefused;
+  }
+  override_entry_ = 0;
+  return ActionOverrideStatus::kOk;
+}
+
 FilmAppStatus FilmApp::setup(const FilmConfig& config) {
   if (schedule_ == nullptr || schedule_->n_tasks != kFilmTaskCount) return FilmAppStatus::kScheduleMismatch;
   for (std::size_t i = 0; i < kFilmTaskCount; ++i) {
@@ -157,9 +194,21 @@ FilmAppStatus FilmApp::setup(const FilmConfig& config) {
   models::blob::BlobHeader header;
   if (models::weights::load_shipped(q, &header) != models::blob::BlobStatus::kOk) return FilmAppStatus::kModelsRefused;
   if (candidate_style.model_digest != header.data_digest) return FilmAppStatus::kStyleMismatch;
+  // Substitute action networks, checked before the app's configuration changes (only the override
+  // networks themselves are written; a refused configure never flies).
+  override_status_ = ActionOverrideStatus::kOk;
+  if (action_override_ != nullptr) {
+    override_status_ = configure_override(*action_override_, candidate_style.n_segments, header.data_digest);
+    if (override_status_ != ActionOverrideStatus::kOk) return FilmAppStatus::kActionOverrideRefused;
+  }
   config_ = candidate;
   style_ = candidate_style;
   if (nets_.configure(q) != models::nets::IntStatus::kOk) return FilmAppStatus::kModelsRefused;
+  overridden_ = action_override_ != nullptr;
+  for (std::size_t i = 0; i < kMaxSegments; ++i) {
+    segment_action_[i] = !overridden_ ? &nets_.action_net()
+                                      : &override_nets_[action_override_->count == 1 ? 0 : i];
+  }
   if (!front_.configure(FrontEndConfig{})) return FilmAppStatus::kFrontEndRefused;
   reset_state();
   return FilmAppStatus::kOk;

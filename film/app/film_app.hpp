@@ -28,6 +28,7 @@
 #include "hal/replay/recorded_can_bus.hpp"
 #include "hal/replay/recorded_stream.hpp"
 #include "hal/serial/serial_link.hpp"
+#include "models/blob/blob.hpp"
 #include "models/nets/int_networks.hpp"
 #include "rt/app.hpp"
 #include "rt/let_slot.hpp"
@@ -83,8 +84,33 @@ enum class FilmAppStatus : std::uint8_t {
   kStyleMismatch,   // the style file was made with other models (digest differs)
   kFrontEndRefused,
   kScheduleMismatch,  // the board's table does not list the app's twelve tasks in order
+  kActionOverrideRefused,  // the substitute action networks were refused (action_override_status() says why)
 };
 const char* to_string(FilmAppStatus s);
+
+// A substitute for the shipped action network (FAPP-034): the host's closed-loop evaluation flies
+// the scratch baseline (Huang et al. 2019: an action network trained from scratch on the demo alone,
+// models/trainer/scratch.hpp) with the shipped encoders and style network. Each entry is a quantised
+// action blob (models/nets/quant_blob.hpp, read_quant_action_blob): `count` == 1 serves every segment
+// of the style file, `count` == the style file's segment count gives segment i its own network
+// (a mixed demo's baseline learns each segment from that segment alone). Every blob must name the
+// shipped models (its data_digest, the same check as the style file's model digest) and its layers
+// must pass kernels/qnn; configure() copies what it needs, the bytes need to live only until then.
+// Not part of the flight log's config record (an action network is ~41 KB, the record at most
+// 4 KiB): a log flown with one replays only with the same override set (film/app/README.md).
+struct ActionNetOverride {
+  const std::uint8_t* blob[kMaxSegments] = {};
+  std::size_t size[kMaxSegments] = {};
+  std::size_t count = 0;
+};
+enum class ActionOverrideStatus : std::uint8_t {
+  kOk,
+  kBadCount,      // count is 0, above kMaxSegments, or neither 1 nor the style file's segment count
+  kBadBlob,       // a blob is missing, damaged or not an action network (action_override_blob_status())
+  kOtherModels,   // a blob was made for other encoders / style network (data digest differs)
+  kLayerRefused,  // a blob's layers were refused by the integer runtime (IntActionNet::configure)
+};
+const char* to_string(ActionOverrideStatus s);
 
 // Counters for people (health records, the report); never used to decide anything.
 struct FilmStats {
@@ -189,6 +215,16 @@ class FilmApp final : public rt::App {
   FilmConfigStatus config_status() const { return config_status_; }
   StyleFileStatus style_status() const { return style_status_; }
 
+  // Fly with substitute action networks (ActionNetOverride; nullptr: the shipped one). Like the
+  // schedule, an app-level setting: every later configure() and configure_for_replay() applies it
+  // until it is set back to nullptr. The pointer must stay valid while it is set.
+  void set_action_override(const ActionNetOverride* o) { action_override_ = o; }
+  ActionOverrideStatus action_override_status() const { return override_status_; }
+  std::size_t action_override_entry() const { return override_entry_; }  // the entry refused
+  models::blob::BlobStatus action_override_blob_status() const { return override_blob_status_; }
+  // True when the configured flight uses substitute action networks.
+  bool action_overridden() const { return overridden_; }
+
   const char* name() const override { return kName; }
   const rt::ScheduleTable& schedule() const override { return *schedule_; }
   rt::Task* const* tasks() override { return tasks_; }
@@ -222,6 +258,9 @@ class FilmApp final : public rt::App {
   friend class HealthTask;
 
   FilmAppStatus setup(const FilmConfig& config);
+  // Reads, checks and configures the override's networks into override_nets_ (init only).
+  ActionOverrideStatus configure_override(const ActionNetOverride& o, std::size_t n_segments,
+                                          std::uint64_t models_digest);
   void reset_state();
   // Test hook (FilmConfig::inject_*): extra virtual run time for the configured task's jobs.
   void maybe_inject(rt::TaskContext& ctx);
@@ -297,6 +336,14 @@ class FilmApp final : public rt::App {
   SnippetRing<kFgDim> fg_ring_;
   SnippetRing<kBgDim> bg_ring_;
   models::nets::IntNetworks nets_;
+  // The action network of each style-file segment: the shipped one inside nets_, or an override's.
+  models::nets::IntActionNet override_nets_[kMaxSegments];
+  models::nets::IntActionNet* segment_action_[kMaxSegments] = {};
+  const ActionNetOverride* action_override_ = nullptr;
+  ActionOverrideStatus override_status_ = ActionOverrideStatus::kOk;
+  std::size_t override_entry_ = 0;
+  models::blob::BlobStatus override_blob_status_ = models::blob::BlobStatus::kOk;
+  bool overridden_ = false;
   float fg_window_[kSnippetLen * kFgDim] = {};
   float bg_window_[kSnippetLen * kBgDim] = {};
   std::int8_t fg_emb_[32] = {};

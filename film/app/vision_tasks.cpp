@@ -195,8 +195,11 @@ void ActionNetworkTask::run(rt::TaskContext& ctx) {
   current[6] = a.features_.subject_visible ? a.features_.box.h / 480.0f : static_cast<float>(a.action_.s);
   for (float& x : current) x = finite(x) ? x : 0.0f;
   float next[7];
-  if (a.nets_.action(a.style_.segments[a.vision_.segment].v, a.fg_emb_, a.bg_emb_, current, next) !=
-      models::nets::IntStatus::kOk) {
+  // The segment's action network: the shipped one, or the override's (FAPP-034).
+  const std::size_t seg_index = a.vision_.segment < kMaxSegments ? a.vision_.segment : 0;
+  models::nets::IntActionNet* net = a.segment_action_[seg_index];
+  if (net == nullptr ||
+      net->action(a.style_.segments[seg_index].v, a.fg_emb_, a.bg_emb_, current, next) != models::nets::IntStatus::kOk) {
     return;
   }
   // A network output is an input like any other: sanitised before use (the planner clamps again,

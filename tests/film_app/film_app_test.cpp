@@ -1,7 +1,8 @@
 // FAPP-030..FAPP-033: FilmApp on the host-sim board's table with no devices, on virtual time:
 // configure() refuses what a flight cannot start with; with nothing connected the app runs without
 // commanding anything; its configuration record round-trips through write_config and
-// configure_for_replay, and garbage is refused with a message.
+// configure_for_replay, and garbage is refused with a message. FAPP-034: substitute action networks
+// (ActionNetOverride) are checked at configure time; a bad one is refused with a status that says why.
 #include <gtest/gtest.h>
 
 #include <array>
@@ -12,6 +13,7 @@
 #include "boards/host-sim/board.hpp"
 #include "film/app/film_app.hpp"
 #include "film_app_test_util.hpp"
+#include "models/nets/quant_blob.hpp"
 #include "models/weights/shipped.hpp"
 #include "rt/log_reader.hpp"
 #include "rt/log_writer.hpp"
@@ -265,6 +267,86 @@ TEST_F(FilmAppTest, FAPP033_ReplayConfigurationRefusesGarbageWithAMessage) {
   EXPECT_FALSE(app().configure_for_replay(junk.data(), junk.size(), tiny, 4));
   EXPECT_EQ(tiny[3], '\0');
   EXPECT_EQ(tiny[4], 'x');
+}
+
+// An action blob of the shipped models' action network (write_quant_action_blob), with `digest`.
+std::vector<std::uint8_t> action_blob(std::uint64_t digest, bool bad_layer = false) {
+  static models::nets::QuantModels q;
+  EXPECT_EQ(models::weights::load_shipped(q, nullptr), models::blob::BlobStatus::kOk);
+  if (bad_layer) q.m2a.w[3] = -128;  // outside the weights' [-127, 127]
+  std::vector<std::uint8_t> b(models::nets::quant_action_blob_capacity());
+  std::size_t n = 0;
+  EXPECT_EQ(models::nets::write_quant_action_blob(q, digest, 9, b.data(), b.size(), n), models::blob::BlobStatus::kOk);
+  b.resize(n);
+  return b;
+}
+
+TEST_F(FilmAppTest, FAPP034_BadActionNetworkOverrideIsRefusedAndSaysWhy) {
+  const std::vector<std::uint8_t> good = action_blob(shipped_digest());
+  const std::vector<std::uint8_t> other = action_blob(shipped_digest() + 1);
+  const std::vector<std::uint8_t> bad_layer = action_blob(shipped_digest(), true);
+  std::vector<std::uint8_t> damaged = good;
+  damaged[damaged.size() / 2] ^= 0x40;
+  std::vector<std::uint8_t> garbage(300, 0x5A);
+  ActionNetOverride o;
+  const auto refused = [&](ActionOverrideStatus want, const char* what) {
+    app().set_action_override(&o);
+    EXPECT_EQ(app().configure(valid_config(), FilmDevices{}), FilmAppStatus::kActionOverrideRefused) << what;
+    EXPECT_EQ(app().action_override_status(), want) << what << ": " << to_string(app().action_override_status());
+    EXPECT_GT(std::strlen(to_string(app().action_override_status())), 20u);
+    app().set_action_override(nullptr);
+  };
+  // The style file has 2 segments: 1 or 2 networks, nothing else.
+  o.count = 0;
+  refused(ActionOverrideStatus::kBadCount, "no entries");
+  o = ActionNetOverride{};
+  for (std::size_t i = 0; i < 3; ++i) {
+    o.blob[i] = good.data();
+    o.size[i] = good.size();
+  }
+  o.count = 3;
+  refused(ActionOverrideStatus::kBadCount, "3 networks for 2 segments");
+  o.count = 2;
+  o.blob[1] = garbage.data();
+  o.size[1] = garbage.size();
+  refused(ActionOverrideStatus::kBadBlob, "garbage");
+  EXPECT_EQ(app().action_override_entry(), 1u);
+  EXPECT_EQ(app().action_override_blob_status(), models::blob::BlobStatus::kBadMagic);
+  o.blob[1] = damaged.data();
+  o.size[1] = damaged.size();
+  refused(ActionOverrideStatus::kBadBlob, "damaged");
+  EXPECT_EQ(app().action_override_blob_status(), models::blob::BlobStatus::kBadCrc);
+  o.blob[1] = good.data();
+  o.size[1] = good.size() - 1;
+  refused(ActionOverrideStatus::kBadBlob, "truncated");
+  o.blob[1] = nullptr;
+  refused(ActionOverrideStatus::kBadBlob, "null");
+  o.blob[1] = other.data();
+  o.size[1] = other.size();
+  refused(ActionOverrideStatus::kOtherModels, "other models");
+  o.blob[1] = bad_layer.data();
+  o.size[1] = bad_layer.size();
+  refused(ActionOverrideStatus::kLayerRefused, "weight -128");
+  // The replay configuration applies the override too, and says why it cannot replay.
+  std::vector<std::uint8_t> rec(kMaxFilmConfigBytes);
+  std::size_t n = 0;
+  ASSERT_EQ(encode_film_config(valid_config(), rec.data(), rec.size(), n), FilmConfigStatus::kOk);
+  app().set_action_override(&o);
+  char err[256] = "";
+  EXPECT_FALSE(app().configure_for_replay(rec.data(), n, err, sizeof err));
+  EXPECT_NE(std::string(err).find("substitute action networks"), std::string::npos) << err;
+  // Good ones: one per segment, or one for all; nullptr again flies the shipped network.
+  o.blob[1] = good.data();
+  o.size[1] = good.size();
+  EXPECT_EQ(app().configure(valid_config(), FilmDevices{}), FilmAppStatus::kOk);
+  EXPECT_TRUE(app().action_overridden());
+  o.count = 1;
+  EXPECT_EQ(app().configure(valid_config(), FilmDevices{}), FilmAppStatus::kOk);
+  EXPECT_TRUE(app().action_overridden());
+  EXPECT_TRUE(app().configure_for_replay(rec.data(), n, err, sizeof err)) << err;
+  app().set_action_override(nullptr);
+  EXPECT_EQ(app().configure(valid_config(), FilmDevices{}), FilmAppStatus::kOk);
+  EXPECT_FALSE(app().action_overridden());
 }
 
 }  // namespace
