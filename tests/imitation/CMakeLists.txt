@@ -17,6 +17,11 @@ if(IMITFILM_HOST_TOOLS AND NOT CMAKE_CROSSCOMPILING AND TARGET imitfilm_imitatio
     LIBS imitfilm_imitation_test_fixture
     LABELS slow)
 
+  # IMT-050..IMT-053: the demo segmentation on synthetic probability tables (no flight).
+  imitfilm_add_gtest(imitation_segmentation_tests
+    SOURCES demo_segmentation_test.cpp
+    LIBS imitfilm_imitation)
+
   # IMT-030..IMT-036: bad input to `imitfilm imitate`: a clear error, never a flight.
   if(TARGET imitfilm)
     add_test(NAME imitation_cli_bad_input

@@ -14,6 +14,7 @@
 
 #include "film/perception/front_end.hpp"
 #include "film/style/segmenter.hpp"
+#include "tools/imitation/demo_segmentation.hpp"
 #include "models/features/extract.hpp"
 #include "models/nets/int_networks.hpp"
 #include "models/weights/shipped.hpp"
@@ -52,7 +53,7 @@ models::nets::IntNetworks& networks(std::uint64_t& digest) {
 }  // namespace
 
 StyleExtraction classify_features(const std::vector<float>& fg, const std::vector<float>& bg, int frames, double fps,
-                                  bool segment, const std::vector<float>* action) {
+                                  bool segment, const std::vector<float>* action, Segmenter segmenter) {
   if (frames < static_cast<int>(kSnippet)) {
     throw std::runtime_error("the video has " + std::to_string(frames) + " frames; a style needs at least one snippet of " +
                              std::to_string(kSnippet) + " frames (2 s at 4 fps)");
@@ -76,19 +77,43 @@ StyleExtraction classify_features(const std::vector<float>& fg, const std::vecto
     }
   }
   r.curve.resize(n);
+  for (std::size_t k = 0; k < n; ++k) r.curve_t_s.push_back(static_cast<double>(k * kStride + kSnippet) / fps);
   std::vector<std::size_t> starts{0};
-  film::StyleSegmenter seg;
   std::int8_t v[96];
   float logits[5];
-  for (std::size_t k = 0; k < n; ++k) {
-    r.curve_t_s.push_back(static_cast<double>(k * kStride + kSnippet) / fps);
-    for (int attempt = 0; attempt < 2; ++attempt) {
-      const std::size_t s0 = starts.back();
-      nets.style(fe.data() + s0 * models::kFgEmbedding, be.data() + s0 * models::kBgEmbedding, k - s0 + 1, v, logits);
-      softmax(logits, r.curve[k].data());
-      if (!segment || !seg.observe(r.curve[k].data())) break;
-      starts.push_back(k);  // cut before this snippet: reset and feed it again
-      r.cut_t_s.push_back(static_cast<double>(k * kStride) / fps);
+  if (segment && segmenter == Segmenter::kChangePoints) {
+    // Every run of snippets [i, k] through the style network (n <= kMaxStyleSteps, so at most
+    // n^2 / 2 runs), then the best segmentation (demo_segmentation.hpp).
+    PrefixTable table;
+    table.n = n;
+    table.log_p.assign(n * n, {});
+    for (std::size_t i = 0; i < n; ++i) {
+      for (std::size_t k = i; k < n; ++k) {
+        nets.style(fe.data() + i * models::kFgEmbedding, be.data() + i * models::kBgEmbedding, k - i + 1, v, logits);
+        float p[5];
+        softmax(logits, p);
+        for (int c = 0; c < 5; ++c) table.log_p[i * n + k][c] = std::log(std::max(p[c], 1e-30f));
+      }
+    }
+    const DemoSegmentation ds = segment_by_change_points(table);
+    starts = ds.starts;
+    for (std::size_t s = 1; s < starts.size(); ++s) r.cut_t_s.push_back(static_cast<double>(starts[s] * kStride) / fps);
+    std::size_t seg_i = 0;
+    for (std::size_t k = 0; k < n; ++k) {
+      while (seg_i + 1 < starts.size() && starts[seg_i + 1] <= k) ++seg_i;
+      for (int c = 0; c < 5; ++c) r.curve[k][static_cast<std::size_t>(c)] = static_cast<float>(std::exp(table.at(starts[seg_i], k)[c]));
+    }
+  } else {
+    film::StyleSegmenter seg;
+    for (std::size_t k = 0; k < n; ++k) {
+      for (int attempt = 0; attempt < 2; ++attempt) {
+        const std::size_t s0 = starts.back();
+        nets.style(fe.data() + s0 * models::kFgEmbedding, be.data() + s0 * models::kBgEmbedding, k - s0 + 1, v, logits);
+        softmax(logits, r.curve[k].data());
+        if (!segment || !seg.observe(r.curve[k].data())) break;
+        starts.push_back(k);  // cut before this snippet: reset and feed it again
+        r.cut_t_s.push_back(static_cast<double>(k * kStride) / fps);
+      }
     }
   }
   film::StyleFile& sf = r.file;
@@ -151,12 +176,12 @@ StyleExtraction classify_features(const std::vector<float>& fg, const std::vecto
   return r;
 }
 
-StyleExtraction extract_style_from_labels(const std::string& labels_path) {
+StyleExtraction extract_style_from_labels(const std::string& labels_path, Segmenter segmenter) {
   const models::features::ClipFeatures c = models::features::extract_clip(labels_path);
-  return classify_features(c.fg, c.bg, c.frames, 4.0, true, &c.action);
+  return classify_features(c.fg, c.bg, c.frames, 4.0, true, &c.action, segmenter);
 }
 
-StyleExtraction extract_style_from_video(const std::string& path, const double box[4]) {
+StyleExtraction extract_style_from_video(const std::string& path, const double box[4], Segmenter segmenter) {
   if (::access(path.c_str(), R_OK) != 0) {
     throw std::runtime_error("cannot read the video '" + path + "': " + std::strerror(errno));
   }
@@ -196,7 +221,7 @@ StyleExtraction extract_style_from_video(const std::string& path, const double b
     ++frames;
   }
   if (frames == 0) throw std::runtime_error("the video '" + path + "' has no frames OpenCV can decode");
-  return classify_features(fg, bg, frames, fps);
+  return classify_features(fg, bg, frames, fps, true, nullptr, segmenter);
 }
 
 void write_style_file(const film::StyleFile& f, const std::string& path) {

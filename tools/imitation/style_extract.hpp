@@ -1,8 +1,8 @@
 #pragma once
 // Style extraction (paper sections 4.1-4.2 and 4.5) on the shipped integer networks, the same code
 // the flight binary runs: per-frame features -> 8-frame snippets every 4 frames -> embeddings -> the
-// per-snippet probability curve of the five styles -> the 0.6 cut rule -> a style file with each
-// segment's style feature. Host only (OpenCV reads videos). Errors throw std::runtime_error with a
+// per-snippet probability curve of the five styles -> the segments (demo_segmentation.hpp, or the
+// paper's 0.6 cut rule) -> a style file with each segment's style feature. Host only (OpenCV reads videos). Errors throw std::runtime_error with a
 // message that says what was wrong and what to do.
 
 #include <array>
@@ -18,8 +18,8 @@ struct StyleExtraction {
   double fps = 4.0;
   std::size_t snippets = 0;
   std::vector<double> curve_t_s;                 // end time of each snippet
-  std::vector<std::array<float, 5>> curve;       // probabilities per snippet (within its segment)
-  std::vector<double> cut_t_s;                   // where the 0.6 rule cut
+  std::vector<std::array<float, 5>> curve;       // probabilities per snippet (from its segment's start)
+  std::vector<double> cut_t_s;                   // where the segmentation cut
   film::StyleFile file{};                        // the segments, with their style features
 };
 
@@ -28,12 +28,18 @@ struct StyleExtraction {
 // `action` (frames x 7, optional): the demo camera's own action per frame where it is known (the
 // simulator's labels); each segment's initial action is then that of its first snippet. The framing
 // (median on-screen subject height) comes from the FG features.
+enum class Segmenter {
+  kChangePoints,  // the best segmentation of the whole demo (demo_segmentation.hpp): the default
+  kPaperRule,     // the paper's running 0.6 drop rule (film/style/segmenter.hpp), for comparison
+};
 StyleExtraction classify_features(const std::vector<float>& fg, const std::vector<float>& bg, int frames, double fps,
-                                  bool segment = true, const std::vector<float>* action = nullptr);
+                                  bool segment = true, const std::vector<float>* action = nullptr,
+                                  Segmenter segmenter = Segmenter::kChangePoints);
 // From the simulator's labels file and exact frames (the features the models were trained on).
-StyleExtraction extract_style_from_labels(const std::string& labels_path);
+StyleExtraction extract_style_from_labels(const std::string& labels_path, Segmenter segmenter = Segmenter::kChangePoints);
 // From a 640x480 video and the subject's first box (x, y, w, h, top-left, pixels): median flow.
-StyleExtraction extract_style_from_video(const std::string& video_path, const double box[4]);
+StyleExtraction extract_style_from_video(const std::string& video_path, const double box[4],
+                                         Segmenter segmenter = Segmenter::kChangePoints);
 
 // Writes the style file atomically (FILE.partial, then rename). Throws on failure.
 void write_style_file(const film::StyleFile& f, const std::string& path);

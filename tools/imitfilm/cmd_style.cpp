@@ -29,6 +29,7 @@ constexpr cli::OptionSpec kOptions[] = {
     {"box", cli::OptionKind::kValue, "the subject's box in the first frame: x,y,w,h (top-left, pixels)"},
     {"labels", cli::OptionKind::kValue, "the simulator's labels file of the demo (boxes, orientation, exact frames)"},
     {"out", cli::OptionKind::kValue, "write the style file here (FILE.style)"},
+    {"paper-rule", cli::OptionKind::kFlag, "segment by the paper's running 0.6 drop rule instead of the best segmentation"},
 };
 constexpr std::size_t kNumOptions = sizeof kOptions / sizeof kOptions[0];
 
@@ -39,8 +40,9 @@ int run(int argc, char** argv) {
   if (args.help()) {
     cli::print_help(cmd, "--video FILE [--box x,y,w,h | --labels FILE] [--out FILE.style] [--json]",
                     "Extracts the filming style of a demo video: the per-snippet probability curve of the five\n"
-                    "styles, the single-style segments (the 0.6 rule), and a style file with each segment's\n"
-                    "style feature, using the shipped integer networks.",
+                    "styles, the single-style segments (the best segmentation of the whole demo by the style\n"
+                    "network, or with --paper-rule the paper's 0.6 drop rule), and a style file with each\n"
+                    "segment's style feature, using the shipped integer networks.",
                     kOptions, kNumOptions);
     return cli::kExitOk;
   }
@@ -62,7 +64,9 @@ int run(int argc, char** argv) {
   }
   imitation::StyleExtraction ex;
   try {
-    ex = labels != nullptr ? imitation::extract_style_from_labels(labels) : imitation::extract_style_from_video(video, box);
+    const auto segmenter = args.has("paper-rule") ? imitation::Segmenter::kPaperRule : imitation::Segmenter::kChangePoints;
+    ex = labels != nullptr ? imitation::extract_style_from_labels(labels, segmenter)
+                           : imitation::extract_style_from_video(video, box, segmenter);
   } catch (const std::exception& e) {
     // A file that cannot be read is an I/O problem; anything else is bad input.
     const bool io = std::strncmp(e.what(), "cannot read", 11) == 0;

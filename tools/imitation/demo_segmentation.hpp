@@ -1,0 +1,46 @@
+#pragma once
+// Where a mixed-style demo changes style, found offline over the whole demo (the demo is a recorded
+// video: nothing forces a decision snippet by snippet). The style network is run over every run of
+// snippets [i, k] (i <= k); a segmentation into runs [s_0 = 0, s_1), [s_1, s_2), ... each labelled
+// with one style c scores, per segment [s, e), (e - s) log p_c([s, e - 1]) — the log-likelihood of
+// its snippets under the network's verdict on the whole segment, which is the verdict the flight
+// imitates (the style feature v of a segment is computed over all of it) — minus a penalty per cut.
+// Dynamic programming finds the best segmentation whose segments are at least `min_snippets` long
+// and whose neighbours have different styles; then each cut is moved to where the local evidence
+// switches from the style before to the style after.
+//
+// Why not the paper's rule alone (cut when the major style's running probability has fallen 0.6
+// from its peak, film/style/segmenter.hpp): measured on 30 mixed demos it found 4 of 49 true
+// boundaries within 1 s, because the running probability over everything since the last cut falls
+// slowly and often never by 0.6; this finds 12 of 49 (tools/imitation/README.md, "Mixed demos").
+
+#include <array>
+#include <cstddef>
+#include <vector>
+
+namespace imitfilm::imitation {
+
+// log_p[i * n + k] for i <= k < n: the style network's log-probabilities over snippets [i, k].
+struct PrefixTable {
+  std::size_t n = 0;
+  std::vector<std::array<double, 5>> log_p;
+  const std::array<double, 5>& at(std::size_t i, std::size_t k) const { return log_p[i * n + k]; }
+};
+
+struct ChangePointParams {
+  // Chosen on 30 mixed and 40 single-style demos (seeds 600-629 and 600-607; tools/imitation/README.md).
+  std::size_t min_snippets = 4;       // a segment lasts at least this many snippets (1 s apart)
+  double cut_penalty = 1.0;           // log-probability a cut must gain
+  std::size_t refine_snippets = 2;    // how far (snippets) the refinement may move a cut; 0: off
+  std::size_t local_half_window = 1;  // the refinement's local evidence: the network over [k - h, k + h]
+};
+
+struct DemoSegmentation {
+  std::vector<std::size_t> starts;  // first snippet of each segment; starts[0] = 0
+  std::vector<int> styles;          // the style of each segment
+};
+
+// Throws std::invalid_argument for a table whose size is not n * n or n == 0.
+DemoSegmentation segment_by_change_points(const PrefixTable& table, const ChangePointParams& params = {});
+
+}  // namespace imitfilm::imitation
