@@ -17,6 +17,14 @@ if(IMITFILM_HOST_TOOLS AND NOT CMAKE_CROSSCOMPILING AND TARGET imitfilm_imitatio
     LIBS imitfilm_imitation_test_fixture
     LABELS slow)
 
+  # IMT-040..IMT-042: the scratch baseline (an action network trained from scratch on the demo alone)
+  # flies through film/app's action-network override and replays with it. Needs the trainer (libtorch).
+  if(TARGET imitfilm_trainer)
+    imitfilm_add_gtest(imitation_baseline_tests
+      SOURCES scratch_baseline_test.cpp
+      LIBS imitfilm_imitation_test_fixture imitfilm_trainer imitfilm_models_features)
+  endif()
+
   # IMT-050..IMT-053: the demo segmentation on synthetic probability tables (no flight).
   imitfilm_add_gtest(imitation_segmentation_tests
     SOURCES demo_segmentation_test.cpp

@@ -141,6 +141,17 @@ std::string unique_pty_path() {
 
 }  // namespace
 
+bool make_action_override(const std::vector<std::vector<std::uint8_t>>& blobs, fa::ActionNetOverride& o) {
+  o = fa::ActionNetOverride{};
+  if (blobs.size() > film::kMaxSegments) return false;
+  for (std::size_t i = 0; i < blobs.size(); ++i) {
+    o.blob[i] = blobs[i].data();
+    o.size[i] = blobs[i].size();
+  }
+  o.count = blobs.size();
+  return true;
+}
+
 fa::FilmApp& film_app() {
   static fa::FilmApp app;  // ~11 MiB: static storage, as on the board
   static bool scheduled = false;
@@ -223,10 +234,24 @@ FlightResult fly(const FlightSetup& setup) {
   devices.camera = camera.get();
   devices.detector = &detector_port;
   devices.operator_port = &operator_port;
+  // Substitute action networks: set for this configure() only (the app copies them), so the next
+  // flight on the same app object gets the shipped one again unless it asks otherwise.
+  static fa::ActionNetOverride action_override;
+  if (!make_action_override(setup.action_override, action_override)) {
+    r.error = "more substitute action networks than a style file has segments";
+    return r;
+  }
+  app.set_action_override(setup.action_override.empty() ? nullptr : &action_override);
   const fa::FilmAppStatus ast = app.configure(config, devices);
+  app.set_action_override(nullptr);
   if (ast != fa::FilmAppStatus::kOk) {
     r.error = std::string("the film app refused to start: ") + fa::to_string(ast);
     if (ast == fa::FilmAppStatus::kBadConfig) r.error += std::string(" (") + fa::to_string(app.config_status()) + ")";
+    if (ast == fa::FilmAppStatus::kActionOverrideRefused) {
+      r.error += std::string(" (entry ") + std::to_string(app.action_override_entry()) + ": " +
+                 fa::to_string(app.action_override_status()) + ", blob: " +
+                 models::blob::to_string(app.action_override_blob_status()) + ")";
+    }
     return r;
   }
 

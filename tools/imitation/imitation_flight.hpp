@@ -58,6 +58,10 @@ struct FlightSetup {
   // (the subject at the demo's framing distance, seen from the demo's side: the style file's
   // start_orient and framing_s); false: the scene's neutral start (sim/closed_loop).
   bool match_demo_start = true;
+  // Substitute action networks (film::app::ActionNetOverride): quantised action blobs, one for every
+  // segment of the style file or one for all; empty: the shipped action network. The scratch
+  // baseline of `imitfilm closed-loop` (models/trainer/scratch.hpp) flies this way.
+  std::vector<std::vector<std::uint8_t>> action_override;
   double max_flight_s = 0.0;             // 0: the style file's duration + 6 s
   bool keep_frames = true;               // captured frames in the result
   bool seal_allocations = false;         // count flight-code allocations after init
@@ -113,6 +117,10 @@ struct FlightResult {
 };
 
 FlightResult fly(const FlightSetup& setup);
+
+// Points `o` at the blobs (not copied: they must outlive its use). False when there are more than
+// film::kMaxSegments of them.
+bool make_action_override(const std::vector<std::vector<std::uint8_t>>& blobs, film::app::ActionNetOverride& o);
 
 // The film app as registered for replay ("film" in the flight log), on the host-sim table.
 void register_film_app();

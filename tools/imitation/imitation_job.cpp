@@ -81,7 +81,8 @@ std::vector<std::uint8_t> style_file_bytes(const film::StyleFile& f) {
   return b;
 }
 
-bool replay_log(const std::string& path, rt::ReplayReport& report) {
+bool replay_log(const std::string& path, rt::ReplayReport& report,
+                const std::vector<std::vector<std::uint8_t>>* action_override) {
   rt::MappedFile file;
   if (!file.open(path.c_str())) {
     std::snprintf(report.error, sizeof report.error, "cannot read '%s': %s", path.c_str(), std::strerror(file.error_number()));
@@ -98,7 +99,21 @@ bool replay_log(const std::string& path, rt::ReplayReport& report) {
     return false;
   }
   char err[256];
-  if (!app->configure_for_replay(report.config.app_config, report.config.app_config_size, err, sizeof err)) {
+  // The override is set on the film app for this configuration only (the registry hands out the
+  // same app object every flight uses).
+  film::app::FilmApp* film = std::strcmp(report.config.app, film::app::FilmApp::kName) == 0 ? &film_app() : nullptr;
+  static film::app::ActionNetOverride override_view;
+  const bool with_override = action_override != nullptr && !action_override->empty();
+  if (with_override) {
+    if (film == nullptr || app != film || !make_action_override(*action_override, override_view)) {
+      std::snprintf(report.error, sizeof report.error, "substitute action networks need a film app log");
+      return false;
+    }
+    film->set_action_override(&override_view);
+  }
+  const bool configured = app->configure_for_replay(report.config.app_config, report.config.app_config_size, err, sizeof err);
+  if (with_override) film->set_action_override(nullptr);
+  if (!configured) {
     std::snprintf(report.error, sizeof report.error, "%s", err);
     return false;
   }
@@ -114,6 +129,7 @@ JobResult run_imitation(const DemoInput& demo, const std::vector<std::uint8_t>& 
   setup.scene_seed = o.scene_seed;
   setup.log_path = r.log_path;
   setup.framing_gain = o.framing_gain;
+  setup.action_override = o.action_override;
   if (o.progress) setup.progress = [&](double t, double total) { o.progress("flying", t, total); };
   auto t0 = std::chrono::steady_clock::now();
   r.flight = fly(setup);
@@ -124,7 +140,8 @@ JobResult run_imitation(const DemoInput& demo, const std::vector<std::uint8_t>& 
   r.judge_s = since(t0);
   t0 = std::chrono::steady_clock::now();
   if (o.progress) o.progress("replaying the flight log", 0, 0);
-  r.replay_identical = replay_log(r.log_path, r.replay) && r.replay.mismatches == 0 && r.replay.digest == r.flight.digest;
+  r.replay_identical = replay_log(r.log_path, r.replay, &o.action_override) && r.replay.mismatches == 0 &&
+                       r.replay.digest == r.flight.digest;
   r.replay_s = since(t0);
   t0 = std::chrono::steady_clock::now();
   char digest[17];
@@ -132,6 +149,10 @@ JobResult run_imitation(const DemoInput& demo, const std::vector<std::uint8_t>& 
   std::vector<std::pair<std::string, std::string>> facts = {
       {"demo", demo.description},
       {"scene seed", std::to_string(o.scene_seed)},
+      {"action network", o.action_override.empty()
+                             ? std::string("shipped (one-shot, trained on the training set)")
+                             : (o.action_label.empty() ? std::string("substitute") : o.action_label) + ", " +
+                                   std::to_string(o.action_override.size()) + " network(s)"},
       {"flight", std::to_string(r.flight.flight_s) + " s simulated, " + std::to_string(r.flight.ticks) + " ticks"},
       {"safety at the end", film::to_string(r.flight.final_state)},
       {"deadline misses", std::to_string(r.flight.deadline_misses)},

@@ -28,6 +28,10 @@ struct JobOptions {
   double framing_gain = 0.5;
   std::function<void(const char* phase, double t_s, double total_s)> progress;
   std::vector<int> label_styles;  // evaluation: the demo's true segment styles for the geometric judge
+  // Substitute action networks for the flight and its replay (FlightSetup::action_override); empty:
+  // the shipped one. `action_label` names them in the report ("scratch baseline").
+  std::vector<std::vector<std::uint8_t>> action_override;
+  std::string action_label;
 };
 
 struct JobResult {
@@ -44,7 +48,9 @@ JobResult run_imitation(const DemoInput& demo, const std::vector<std::uint8_t>& 
                         const std::string& title);
 
 // Replays a flight log of the film app (or any registered app); fills `report`. False with the
-// reason in report.error when it cannot run.
-bool replay_log(const std::string& path, rt::ReplayReport& report);
+// reason in report.error when it cannot run. A log flown with substitute action networks replays
+// only with the same ones in `action_override` (the log does not carry them: film/app/README.md).
+bool replay_log(const std::string& path, rt::ReplayReport& report,
+                const std::vector<std::vector<std::uint8_t>>* action_override = nullptr);
 
 }  // namespace imitfilm::imitation

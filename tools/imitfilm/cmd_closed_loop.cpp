@@ -4,24 +4,34 @@
 // N demos (new seeds) each imitated in a new scene; the fraction of flights whose captured footage
 // the style network classifies as the demo's style, and the fraction that the simulator's geometric
 // style tests pass on the flown trajectory (an independent judge); then mixed demos: where the 0.6
-// rule cut the demo against its true boundaries, and each segment's captured style.
+// rule cut the demo against its true boundaries, and each segment's captured style, beside the
+// scratch baseline of Table 5 (Huang et al. 2019: the same demo, the same scene, flown with action
+// networks trained from scratch on each demo segment alone; models/trainer/scratch.hpp). The
+// baseline needs the trainer (libtorch); a build without it reports the baseline as unavailable.
 
 #include <sys/stat.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "models/features/extract.hpp"
 #include "sim/dataset/clip.hpp"
 #include "sim/dataset/clip_writer.hpp"
 #include "tools/common/command.hpp"
 #include "tools/imitation/imitation_job.hpp"
 #include "tools/imitfilm/apps.hpp"
+#if defined(IMITFILM_HAVE_TRAINER)
+#include "models/trainer/scratch.hpp"
+#endif
 
 namespace {
 
@@ -35,8 +45,23 @@ constexpr cli::OptionSpec kOptions[] = {
     {"out", cli::OptionKind::kValue, "folder for the demos, logs and the report (default imitfilm-closed-loop)"},
     {"duration", cli::OptionKind::kValue, "single-style demo length in seconds (default 20)"},
     {"framing-gain", cli::OptionKind::kValue, "the flights' framing assist gain, 0..1 (default 0.5)"},
+    {"no-baseline", cli::OptionKind::kFlag, "skip the scratch baseline (Huang et al. 2019) of the mixed demos"},
+    {"baseline-single", cli::OptionKind::kFlag, "also fly the scratch baseline for the single-style demos"},
+    {"baseline-steps", cli::OptionKind::kValue, "the scratch baseline's training steps per segment (default 300)"},
 };
 constexpr std::size_t kNumOptions = sizeof kOptions / sizeof kOptions[0];
+
+// The scratch baseline of one demo: per segment a network trained from scratch on it alone.
+struct BaselineRow {
+  bool flown = false;
+  std::vector<imitation::SegmentVerdict> segments;
+  bool classified = false, geometric = false;
+  std::vector<double> train_s;                      // per segment: training + quantisation wall time
+  std::vector<int> tuples;                          // per segment
+  std::vector<double> initial_loss, final_loss;     // per segment
+  std::string safety;
+  std::string error;
+};
 
 struct FlightRow {
   std::string demo_style;
@@ -48,13 +73,91 @@ struct FlightRow {
   std::string safety;
   double wall_s = 0.0;
   std::string error;
+  BaselineRow baseline;
 };
 
 bool make_dir(const std::string& p) { return mkdir(p.c_str(), 0755) == 0 || errno == EEXIST; }
 const char* style_text(int s) { return film::to_string(static_cast<film::Style>(s)); }
 
+// "    proposed: fly-by -> fly-by, orbiting -> follow" (demo segment style -> captured style).
+void print_segments(std::FILE* f, const char* who, const std::vector<imitation::SegmentVerdict>& segs) {
+  std::fprintf(f, "    %-9s", who);
+  for (std::size_t i = 0; i < segs.size(); ++i) {
+    std::fprintf(f, "%s%s -> %s", i == 0 ? " " : ", ", style_text(segs[i].demo_style),
+                 segs[i].captured_style >= 0 ? style_text(segs[i].captured_style) : "none");
+  }
+  std::fprintf(f, "\n");
+}
+
+// Trains one scratch network per segment of the demo's style file and flies them in the same
+// scene as the proposed model (its files in DIR/baseline). Any failure is the baseline's error only.
+void fly_baseline(const imitation::DemoInput& demo, const std::string& dir, const imitation::JobOptions& proposed,
+                  int steps, BaselineRow& b) {
+#if defined(IMITFILM_HAVE_TRAINER)
+  namespace tr = models::trainer;
+  try {
+    static std::unique_ptr<models::nets::FloatModels> shipped;
+    static std::uint64_t shipped_digest = 0;
+    static std::string load_error;
+    if (!shipped && load_error.empty()) shipped = tr::load_shipped_float_models(shipped_digest, load_error);
+    if (!shipped) throw std::runtime_error(load_error);
+    const film::StyleFile& sf = demo.style.file;
+    if (shipped_digest != sf.model_digest) {
+      throw std::runtime_error("the shipped float models are not the ones that made the style file (digest differs)");
+    }
+    // The demo's training features (the same extraction as the dataset's: exact frames, ground-truth
+    // boxes, the labels' camera actions).
+    const models::features::ClipFeatures clip = models::features::extract_clip(dir + "/demo.json");
+    const std::string bdir = dir + "/baseline";
+    make_dir(bdir);
+    std::vector<std::vector<std::uint8_t>> blobs;
+    tr::ScratchConfig cfg;
+    cfg.steps = steps;
+    for (std::size_t i = 0; i < sf.n_segments; ++i) {
+      // Segment i holds snippets [s0, s1): its start_s is a snippet start (stride 4 frames at 4 fps = 1 s).
+      const int s0 = static_cast<int>(std::lround(sf.segments[i].start_s * 4.0 / 4.0));
+      const int s1 = i + 1 < sf.n_segments ? static_cast<int>(std::lround(sf.segments[i + 1].start_s * 4.0 / 4.0))
+                                           : clip.snippets();
+      cfg.seed = 1 + i;  // fixed: the same demo gets the same networks
+      tr::ScratchResult r = tr::train_scratch_segment(*shipped, shipped_digest, clip, s0, s1, cfg);
+      b.tuples.push_back(r.tuples);
+      if (!r.ok) throw std::runtime_error("segment " + std::to_string(i) + ": " + r.error);
+      b.train_s.push_back(r.train_s + r.quantize_s);
+      b.initial_loss.push_back(r.initial_loss);
+      b.final_loss.push_back(r.final_loss);
+      const std::string blob_path = bdir + "/scratch_segment" + std::to_string(i) + ".imfb";
+      if (std::FILE* f = std::fopen(blob_path.c_str(), "wb")) {
+        std::fwrite(r.blob.data(), 1, r.blob.size(), f);
+        std::fclose(f);
+      }
+      blobs.push_back(std::move(r.blob));
+    }
+    imitation::JobOptions o = proposed;
+    o.out_dir = bdir;
+    o.action_override = std::move(blobs);
+    o.action_label = "scratch baseline (Huang et al. 2019: trained from scratch on each demo segment alone)";
+    const imitation::JobResult r = imitation::run_imitation(
+        demo, imitation::style_file_bytes(sf), o, "closed loop, scratch baseline: " + demo.description);
+    b.flown = true;
+    b.segments = r.verdict.segments;
+    b.classified = r.verdict.classified_ok;
+    b.geometric = r.verdict.geometric_ok;
+    b.safety = film::to_string(r.flight.final_state);
+    if (!r.replay_identical) b.error = "replay differs";
+  } catch (const std::exception& e) {
+    b.error = e.what();
+  }
+#else
+  (void)demo;
+  (void)dir;
+  (void)proposed;
+  (void)steps;
+  b.error = "this build has no trainer (IMITFILM_TRAINER off): no scratch baseline";
+#endif
+}
+
 FlightRow fly_one(const std::optional<sim::Style>& style, std::uint64_t demo_seed, std::uint64_t scene_seed, double duration,
-                  const std::string& dir, double framing_gain) {
+                  const std::string& dir, double framing_gain, int baseline_steps) {
   FlightRow row;
   row.demo_style = style ? sim::to_string(*style) : "mixed";
   row.demo_seed = demo_seed;
@@ -96,6 +199,7 @@ FlightRow fly_one(const std::optional<sim::Style>& style, std::uint64_t demo_see
     row.geometric = r.verdict.geometric_ok;
     row.safety = film::to_string(r.flight.final_state);
     if (!r.replay_identical) row.error = "replay differs";
+    if (baseline_steps > 0) fly_baseline(demo, dir, o, baseline_steps, row.baseline);
   } catch (const std::exception& e) {
     row.error = e.what();
   }
@@ -108,9 +212,11 @@ int run(int argc, char** argv) {
   cli::Args args;
   if (!args.parse(argc, argv, 1, kOptions, kNumOptions)) return fail(cli::kExitUsage, cmd, "%s", args.error());
   if (args.help()) {
-    cli::print_help(cmd, "[--scenes N] [--styles LIST] [--mixed N] [--out DIR] [--json]",
+    cli::print_help(cmd, "[--scenes N] [--styles LIST] [--mixed N] [--out DIR] [--no-baseline] [--baseline-single] [--json]",
                     "Closed-loop evaluation (paper Tables 4 and 5): per style, N demos imitated in new scenes,\n"
-                    "judged by the style network and by the simulator's geometric style tests; then mixed demos.",
+                    "judged by the style network and by the simulator's geometric style tests; then mixed demos,\n"
+                    "each also flown by the scratch baseline (Huang et al. 2019: action networks trained from\n"
+                    "scratch on each demo segment alone; files in DIR/mixed_K/baseline).",
                     kOptions, kNumOptions);
     return cli::kExitOk;
   }
@@ -134,6 +240,12 @@ int run(int argc, char** argv) {
     }
     gain = g[0];
   }
+  long long baseline_steps = 300;
+  if (!args.get_int("baseline-steps", baseline_steps) || baseline_steps < 1 || baseline_steps > 100000) {
+    return fail(cli::kExitUsage, cmd, "--baseline-steps wants a count in 1..100000");
+  }
+  const int mixed_steps = args.has("no-baseline") ? 0 : static_cast<int>(baseline_steps);
+  const int single_steps = args.has("baseline-single") ? mixed_steps : 0;
   std::vector<sim::Style> styles;
   const std::string list = args.value_or("styles", "fly-by,fly-through,follow,orbiting,super-dolly");
   for (std::size_t p = 0; p <= list.size();) {
@@ -155,24 +267,33 @@ int run(int argc, char** argv) {
     for (long long k = 0; k < scenes; ++k) {
       const std::uint64_t demo_seed = 100 + static_cast<std::uint64_t>(k), scene_seed = 1000 + static_cast<std::uint64_t>(k);
       const std::string dir = out + "/" + sim::to_string(st) + "_" + std::to_string(k);
-      rows.push_back(fly_one(st, demo_seed, scene_seed, duration, dir, gain));
+      rows.push_back(fly_one(st, demo_seed, scene_seed, duration, dir, gain, single_steps));
       const FlightRow& r = rows.back();
       if (!args.json()) {
         std::fprintf(stderr, "  %-12s demo %3llu scene %4llu: %s, geometric %s%s%s (%.1f s)\n", r.demo_style.c_str(),
                      static_cast<unsigned long long>(demo_seed), static_cast<unsigned long long>(scene_seed),
                      r.segments.empty() || r.segments[0].captured_style < 0 ? "none" : style_text(r.segments[0].captured_style),
                      r.geometric ? "pass" : "fail", r.error.empty() ? "" : ": ", r.error.c_str(), r.wall_s);
+        if (single_steps > 0) {
+          print_segments(stderr, "baseline", r.baseline.segments);
+          if (!r.baseline.error.empty()) std::fprintf(stderr, "    baseline: %s\n", r.baseline.error.c_str());
+        }
       }
     }
   }
   for (long long k = 0; k < mixed; ++k) {
     const std::uint64_t demo_seed = 500 + static_cast<std::uint64_t>(k), scene_seed = 2000 + static_cast<std::uint64_t>(k);
-    rows.push_back(fly_one(std::nullopt, demo_seed, scene_seed, 36.0, out + "/mixed_" + std::to_string(k), gain));
+    rows.push_back(fly_one(std::nullopt, demo_seed, scene_seed, 36.0, out + "/mixed_" + std::to_string(k), gain, mixed_steps));
     const FlightRow& r = rows.back();
     if (!args.json()) {
       std::fprintf(stderr, "  mixed        demo %3llu scene %4llu: %zu segments%s%s (%.1f s)\n",
                    static_cast<unsigned long long>(demo_seed), static_cast<unsigned long long>(scene_seed),
                    r.segments.size(), r.error.empty() ? "" : ": ", r.error.c_str(), r.wall_s);
+      print_segments(stderr, "proposed", r.segments);
+      if (mixed_steps > 0) {
+        print_segments(stderr, "baseline", r.baseline.segments);
+        if (!r.baseline.error.empty()) std::fprintf(stderr, "    baseline: %s\n", r.baseline.error.c_str());
+      }
     }
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -181,6 +302,7 @@ int run(int argc, char** argv) {
   struct Agg {
     int n = 0, classified = 0, geometric = 0, demo_ok = 0;
     double live = 0;
+    int bn = 0, bclassified = 0, bgeometric = 0;  // the scratch baseline (--baseline-single)
   };
   std::vector<Agg> agg(5);
   for (const FlightRow& r : rows) {
@@ -196,9 +318,15 @@ int run(int argc, char** argv) {
     b.classified += r.segments[0].captured_style == want ? 1 : 0;
     b.geometric += r.geometric ? 1 : 0;
     b.live += r.segments[0].live_agreement;
+    if (r.baseline.flown && !r.baseline.segments.empty()) {
+      ++b.bn;
+      b.bclassified += r.baseline.segments[0].captured_style == want ? 1 : 0;
+      b.bgeometric += r.baseline.geometric ? 1 : 0;
+    }
   }
   // Table 5: mixed.
   int seg_total = 0, seg_right = 0, cuts_total = 0, cuts_within_1s = 0;
+  int base_demos = 0, base_missing = 0, base_total = 0, base_right = 0;  // the scratch baseline
   for (const FlightRow& r : rows) {
     if (r.demo_style != "mixed") continue;
     for (double tc : r.true_cuts_s) {
@@ -211,7 +339,27 @@ int run(int argc, char** argv) {
       ++seg_total;
       seg_right += s.captured_style == s.demo_style ? 1 : 0;
     }
+    if (!r.baseline.flown) {
+      base_missing += mixed_steps > 0 ? 1 : 0;
+      continue;
+    }
+    ++base_demos;
+    for (const auto& s : r.baseline.segments) {
+      ++base_total;
+      base_right += s.captured_style == s.demo_style ? 1 : 0;
+    }
   }
+  // Training time of the scratch networks (every flown baseline, mixed and single).
+  double train_sum = 0.0, train_max = 0.0;
+  int train_n = 0;
+  for (const FlightRow& r : rows) {
+    for (double t : r.baseline.train_s) {
+      train_sum += t;
+      train_max = std::max(train_max, t);
+      ++train_n;
+    }
+  }
+  const double train_mean = train_n > 0 ? train_sum / train_n : 0.0;
 
   const std::string md_path = out + "/closed_loop.md";
   if (std::FILE* md = std::fopen(md_path.c_str(), "w")) {
@@ -224,8 +372,53 @@ int run(int argc, char** argv) {
       std::fprintf(md, "| %s | %d | %.2f | %.2f | %.2f | %.2f |\n", sim::to_string(st), a.n, double(a.demo_ok) / a.n,
                    double(a.classified) / a.n, double(a.geometric) / a.n, a.live / a.n);
     }
+    if (single_steps > 0) {
+      std::fprintf(md, "\nScratch baseline on the single-style demos (Huang et al. 2019: the action network trained from scratch on the demo alone, same demo and scene):\n\n");
+      std::fprintf(md, "| style | flights | footage classified as the demo's style | geometric judge passes |\n|---|---|---|---|\n");
+      for (const sim::Style st : styles) {
+        const Agg& a = agg[static_cast<std::size_t>(st)];
+        if (a.bn == 0) continue;
+        std::fprintf(md, "| %s | %d | %.2f | %.2f |\n", sim::to_string(st), a.bn, double(a.bclassified) / a.bn,
+                     double(a.bgeometric) / a.bn);
+      }
+    }
     std::fprintf(md, "\nMixed demos: %d of %d true boundaries found within 1 s; %d of %d segments captured in the demo segment's style.\n",
                  cuts_within_1s, cuts_total, seg_right, seg_total);
+    if (mixed > 0 && mixed_steps > 0) {
+      std::fprintf(md, "\n## Mixed demos against the scratch baseline (paper Table 5)\n\n"
+                       "The baseline flies the same demo in the same scene with, for each demo segment, an action network "
+                       "trained from scratch (random init, %d full-batch Adamax steps) on that segment's snippets alone, "
+                       "with the shipped encoders and style network and the demo camera's ground-truth actions "
+                       "(models/trainer/scratch.hpp).\n\n", mixed_steps);
+      std::fprintf(md, "| | segments captured right |\n|---|---|\n| proposed (one-shot) | %d of %d |\n"
+                       "| scratch baseline (Huang et al. 2019) | %d of %d |\n\n",
+                   seg_right, seg_total, base_right, base_total);
+      std::fprintf(md, "Training per segment: %.2f s on average, %.2f s at most (%d segments; training and quantisation, wall).",
+                   train_mean, train_max, train_n);
+      if (base_missing > 0) std::fprintf(md, " %d demo(s) without a baseline flight (see the per-demo table).", base_missing);
+      std::fprintf(md, "\n\n| demo | scene | demo segments (style file) | proposed captured | baseline captured | baseline training s | baseline note |\n|---|---|---|---|---|---|---|\n");
+      for (const FlightRow& r : rows) {
+        if (r.demo_style != "mixed") continue;
+        const auto styles_of = [](const std::vector<imitation::SegmentVerdict>& segs, bool demo) {
+          std::string t;
+          for (std::size_t i = 0; i < segs.size(); ++i) {
+            const int st = demo ? segs[i].demo_style : segs[i].captured_style;
+            t += (i ? ", " : "") + std::string(st >= 0 ? style_text(st) : "none");
+          }
+          return t;
+        };
+        std::string ts;
+        for (std::size_t i = 0; i < r.baseline.train_s.size(); ++i) {
+          char b[32];
+          std::snprintf(b, sizeof b, "%s%.2f", i ? ", " : "", r.baseline.train_s[i]);
+          ts += b;
+        }
+        std::fprintf(md, "| %llu | %llu | %s | %s | %s | %s | %s |\n", static_cast<unsigned long long>(r.demo_seed),
+                     static_cast<unsigned long long>(r.scene_seed), styles_of(r.segments, true).c_str(),
+                     styles_of(r.segments, false).c_str(), styles_of(r.baseline.segments, false).c_str(), ts.c_str(),
+                     r.baseline.error.c_str());
+      }
+    }
     std::fclose(md);
   }
   if (args.json()) {
@@ -242,6 +435,13 @@ int run(int argc, char** argv) {
       w.field("classified", a.n ? double(a.classified) / a.n : 0.0);
       w.field("geometric", a.n ? double(a.geometric) / a.n : 0.0);
       w.field("live_agreement", a.n ? a.live / a.n : 0.0);
+      if (single_steps > 0) {
+        w.key("baseline").begin_object();
+        w.field("flights", a.bn);
+        w.field("classified", a.bn ? double(a.bclassified) / a.bn : 0.0);
+        w.field("geometric", a.bn ? double(a.bgeometric) / a.bn : 0.0);
+        w.end_object();
+      }
       w.end_object();
     }
     w.end_array();
@@ -251,6 +451,18 @@ int run(int argc, char** argv) {
     w.field("boundaries_within_1s", cuts_within_1s);
     w.field("segments", seg_total);
     w.field("segments_right", seg_right);
+    w.key("baseline").begin_object();
+    w.field("enabled", mixed_steps > 0);
+    w.field("steps", static_cast<long long>(mixed_steps));
+    w.field("demos_flown", base_demos);
+    w.field("segments", base_total);
+    w.field("segments_right", base_right);
+    w.end_object();
+    w.end_object();
+    w.key("baseline_training").begin_object();
+    w.field("segments", train_n);
+    w.field("mean_s", train_mean);
+    w.field("max_s", train_max);
     w.end_object();
     w.key("flights").begin_array();
     for (const FlightRow& r : rows) {
@@ -273,6 +485,33 @@ int run(int argc, char** argv) {
       w.end_array();
       w.field("safety_final", r.safety.c_str());
       w.field("error", r.error.c_str());
+      const BaselineRow& b = r.baseline;
+      if (b.flown || !b.error.empty()) {
+        w.key("baseline").begin_object();
+        w.field("flown", b.flown);
+        w.key("segments").begin_array();
+        for (std::size_t i = 0; i < b.segments.size(); ++i) {
+          const auto& sv = b.segments[i];
+          w.begin_object();
+          w.field("demo_style", style_text(sv.demo_style));
+          w.field("captured_style", sv.captured_style >= 0 ? style_text(sv.captured_style) : "none");
+          w.field("agreement", sv.agreement);
+          w.field("geometric_pass", sv.geometric_pass);
+          if (i < b.train_s.size()) {
+            w.field("train_s", b.train_s[i]);
+            w.field("tuples", b.tuples[i]);
+            w.field("initial_loss", b.initial_loss[i]);
+            w.field("final_loss", b.final_loss[i]);
+          }
+          w.end_object();
+        }
+        w.end_array();
+        w.field("classified", b.classified);
+        w.field("geometric", b.geometric);
+        w.field("safety_final", b.safety.c_str());
+        w.field("error", b.error.c_str());
+        w.end_object();
+      }
       w.field("wall_s", r.wall_s);
       w.end_object();
     }
@@ -290,9 +529,25 @@ int run(int argc, char** argv) {
       std::printf("  %-12s %7d %9.2f %11.2f %10.2f %6.2f\n", sim::to_string(st), a.n, double(a.demo_ok) / a.n,
                   double(a.classified) / a.n, double(a.geometric) / a.n, a.live / a.n);
     }
+    if (single_steps > 0) {
+      std::printf("  scratch baseline (single-style demos):\n");
+      for (const sim::Style st : styles) {
+        const Agg& a = agg[static_cast<std::size_t>(st)];
+        if (a.bn == 0) continue;
+        std::printf("  %-12s %7d %9s %11.2f %10.2f\n", sim::to_string(st), a.bn, "", double(a.bclassified) / a.bn,
+                    double(a.bgeometric) / a.bn);
+      }
+    }
     if (mixed > 0) {
       std::printf("  mixed: %d of %d boundaries within 1 s, %d of %d segments captured right\n", cuts_within_1s, cuts_total,
                   seg_right, seg_total);
+      if (mixed_steps > 0) {
+        std::printf("  mixed, scratch baseline (Huang et al. 2019): %d of %d segments captured right (%d of %lld demos flown)\n",
+                    base_right, base_total, base_demos, mixed);
+      }
+    }
+    if (train_n > 0) {
+      std::printf("  scratch training per segment: %.2f s mean, %.2f s max (%d segments)\n", train_mean, train_max, train_n);
     }
     std::printf("  report: %s\n", md_path.c_str());
   }
