@@ -45,6 +45,8 @@ constexpr cli::OptionSpec kOptions[] = {
     {"out", cli::OptionKind::kValue, "folder for the demos, logs and the report (default imitfilm-closed-loop)"},
     {"duration", cli::OptionKind::kValue, "single-style demo length in seconds (default 20)"},
     {"framing-gain", cli::OptionKind::kValue, "the flights' framing assist gain, 0..1 (default 0.5)"},
+    {"seed-offset", cli::OptionKind::kValue,
+     "added to every demo and scene seed (default 0: demos 100+k, scenes 1000+k; mixed 500+k, 2000+k), to check a change on flights it was not chosen on"},
     {"no-baseline", cli::OptionKind::kFlag, "skip the scratch baseline (Huang et al. 2019) of the mixed demos"},
     {"baseline-single", cli::OptionKind::kFlag, "also fly the scratch baseline for the single-style demos"},
     {"baseline-steps", cli::OptionKind::kValue, "the scratch baseline's training steps per segment (default 300)"},
@@ -224,6 +226,11 @@ int run(int argc, char** argv) {
   if (!args.get_int("scenes", scenes) || !args.get_int("mixed", mixed) || scenes < 0 || mixed < 0 || scenes > 1000) {
     return fail(cli::kExitUsage, cmd, "--scenes and --mixed want counts >= 0");
   }
+  long long seed_offset = 0;
+  if (!args.get_int("seed-offset", seed_offset) || seed_offset < 0 || seed_offset > 1000000) {
+    return fail(cli::kExitUsage, cmd, "--seed-offset wants a number in 0..1000000");
+  }
+  const auto off = static_cast<std::uint64_t>(seed_offset);
   double duration = 20.0;
   if (args.has("duration")) {
     double d[1];
@@ -265,7 +272,7 @@ int run(int argc, char** argv) {
   const auto t0 = std::chrono::steady_clock::now();
   for (const sim::Style st : styles) {
     for (long long k = 0; k < scenes; ++k) {
-      const std::uint64_t demo_seed = 100 + static_cast<std::uint64_t>(k), scene_seed = 1000 + static_cast<std::uint64_t>(k);
+      const std::uint64_t demo_seed = off + 100 + static_cast<std::uint64_t>(k), scene_seed = off + 1000 + static_cast<std::uint64_t>(k);
       const std::string dir = out + "/" + sim::to_string(st) + "_" + std::to_string(k);
       rows.push_back(fly_one(st, demo_seed, scene_seed, duration, dir, gain, single_steps));
       const FlightRow& r = rows.back();
@@ -282,7 +289,7 @@ int run(int argc, char** argv) {
     }
   }
   for (long long k = 0; k < mixed; ++k) {
-    const std::uint64_t demo_seed = 500 + static_cast<std::uint64_t>(k), scene_seed = 2000 + static_cast<std::uint64_t>(k);
+    const std::uint64_t demo_seed = off + 500 + static_cast<std::uint64_t>(k), scene_seed = off + 2000 + static_cast<std::uint64_t>(k);
     rows.push_back(fly_one(std::nullopt, demo_seed, scene_seed, 36.0, out + "/mixed_" + std::to_string(k), gain, mixed_steps));
     const FlightRow& r = rows.back();
     if (!args.json()) {
