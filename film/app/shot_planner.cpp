@@ -47,7 +47,7 @@ Action sanitize_action(const float next[7]) {
 }
 
 Waypoint plan_next_waypoint(const FilmConfig& config, const PlannerConfig& planner, const CameraPose& pose, Vec3 q,
-                            const Action* action) {
+                            const Action* action, bool assist) {
   Action act = action != nullptr ? *action : Action{};
   Waypoint wp = plan_waypoint(planner, config.intrinsics, pose, q, act);
   if (action == nullptr) {
@@ -58,6 +58,7 @@ Waypoint plan_next_waypoint(const FilmConfig& config, const PlannerConfig& plann
   if (action != nullptr) keep_distance(planner, pose, q, wp);
   // Framing assist: the network's w turns the camera as the demo's camera turned; this keeps the
   // subject in the picture against the drift that an open-loop w accumulates.
+  if (action != nullptr && !assist) return wp;
   const double gain = action != nullptr ? config.framing_gain : 1.0;
   const double db = config.framing_dead_band_rad;
   const Vec3 d = q - wp.position_m;

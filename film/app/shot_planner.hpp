@@ -19,7 +19,9 @@ Action sanitize_action(const float next[7]);
 // current position), then the framing assist: `gain` (config.framing_gain once there is an action,
 // 1 before) of the subject's bearing and elevation error beyond the dead band is corrected.
 // `subject_centre_m` is the predicted centre of the subject at the waypoint's due time.
+// `assist` false: no framing assist once there is an action (a fly-through segment: the camera of a
+// fly-through does not turn towards the subject; film/app/README.md, "Framing").
 Waypoint plan_next_waypoint(const FilmConfig& config, const PlannerConfig& planner, const CameraPose& pose,
-                            Vec3 subject_centre_m, const Action* action);
+                            Vec3 subject_centre_m, const Action* action, bool assist = true);
 
 }  // namespace imitfilm::film::app

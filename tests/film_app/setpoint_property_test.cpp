@@ -116,7 +116,8 @@ TEST(SetpointProperty, FAPP021_WaypointIsFiniteForAnyActionAndSubjectCentre) {
     const Vec3 q{g.wild(pose.position_m.x + g.uni(-40, 40)), g.wild(pose.position_m.y + g.uni(-40, 40)),
                  g.wild(g.uni(0.0, 2.0))};
     const bool with_action = g.chance(0.9);
-    const Waypoint wp = plan_next_waypoint(config, planner, pose, q, with_action ? &act : nullptr);
+    const bool assist = g.chance(0.7);  // false: a fly-through segment (FAPP-036)
+    const Waypoint wp = plan_next_waypoint(config, planner, pose, q, with_action ? &act : nullptr, assist);
     ASSERT_TRUE(finite(wp.position_m) && fin(wp.yaw_rad) && fin(wp.gimbal_pitch_rad)) << "case " << i;
     ASSERT_LE(std::fabs(wp.yaw_rad), kPi + 1e-12) << "case " << i;
     ASSERT_GE(wp.gimbal_pitch_rad, planner.min_gimbal_pitch_rad) << "case " << i;
@@ -130,6 +131,32 @@ TEST(SetpointProperty, FAPP021_WaypointIsFiniteForAnyActionAndSubjectCentre) {
       ASSERT_EQ(norm(d), 0.0) << "case " << i;
     }
   }
+}
+
+// A fly-through segment flies without the framing assist: with the subject 60 degrees off the
+// camera's heading and 20 degrees below the gimbal's line, the assisted waypoint turns towards it and
+// the unassisted one keeps exactly the network's yaw and pitch rates; before the first action both
+// frame the subject (the operator's start).
+TEST(SetpointProperty, FAPP036_FlyThroughSegmentsFlyWithoutTheFramingAssist) {
+  PlannerConfig planner{};
+  planner.step_s = 0.25;
+  static FilmConfig config;
+  config = FilmConfig{};
+  config.framing_gain = 0.5;
+  const CameraPose pose{Vec3{0.0, 0.0, 5.0}, 0.0, -0.2};
+  const Vec3 q{10.0 * std::cos(kPi / 3), 10.0 * std::sin(kPi / 3), 1.0};
+  const float raw[7] = {0.0f, 0.0f, 0.1f, 1.0f, 0.0f, 0.0f, 0.1f};  // yaw rate 0.1 rad/s, forward
+  const Action act = sanitize_action(raw);
+  const Waypoint plain = plan_next_waypoint(config, planner, pose, q, &act, false);
+  EXPECT_NEAR(plain.yaw_rad, 0.1 * planner.step_s, 1e-7);  // w came in as a float
+  EXPECT_DOUBLE_EQ(plain.gimbal_pitch_rad, -0.2);
+  const Waypoint assisted = plan_next_waypoint(config, planner, pose, q, &act, true);
+  EXPECT_GT(assisted.yaw_rad, plain.yaw_rad + 0.1);
+  EXPECT_EQ(assisted.position_m.x, plain.position_m.x);  // the assist turns the camera, it does not move it
+  const Waypoint start_off = plan_next_waypoint(config, planner, pose, q, nullptr, false);
+  const Waypoint start_on = plan_next_waypoint(config, planner, pose, q, nullptr, true);
+  EXPECT_EQ(start_off.yaw_rad, start_on.yaw_rad);
+  EXPECT_GT(start_off.yaw_rad, 0.5);
 }
 
 TEST(SetpointProperty, FAPP022_RandomNanAndInfiniteNetworkOutputsNeverLeaveTheRuntimeOutOfLimits) {
