@@ -14,10 +14,10 @@
 
 #include "film/perception/front_end.hpp"
 #include "film/style/segmenter.hpp"
-#include "tools/imitation/demo_segmentation.hpp"
 #include "models/features/extract.hpp"
 #include "models/nets/int_networks.hpp"
 #include "models/weights/shipped.hpp"
+#include "tools/imitation/demo_segmentation.hpp"
 
 namespace imitfilm::imitation {
 

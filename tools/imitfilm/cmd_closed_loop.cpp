@@ -1,13 +1,14 @@
-// imitfilm closed-loop [--scenes N] [--styles LIST] [--mixed N] [--out DIR] [--json]
+// imitfilm closed-loop [--scenes N] [--styles LIST] [--mixed N] [--seed-offset K] [--out DIR] [--no-baseline] [--json]
 //
 // The closed-loop evaluation of issue 8, reported like the paper's Tables 4 and 5: for each style,
 // N demos (new seeds) each imitated in a new scene; the fraction of flights whose captured footage
 // the style network classifies as the demo's style, and the fraction that the simulator's geometric
-// style tests pass on the flown trajectory (an independent judge); then mixed demos: where the 0.6
-// rule cut the demo against its true boundaries, and each segment's captured style, beside the
-// scratch baseline of Table 5 (Huang et al. 2019: the same demo, the same scene, flown with action
-// networks trained from scratch on each demo segment alone; models/trainer/scratch.hpp). The
-// baseline needs the trainer (libtorch); a build without it reports the baseline as unavailable.
+// style tests pass on the flown trajectory (an independent judge); then mixed demos: where the demo
+// segmentation (tools/imitation/demo_segmentation.hpp) cut the demo against its true boundaries, and
+// each segment's captured style, beside the scratch baseline of Table 5 (Huang et al. 2019: the same
+// demo, the same scene, flown with action networks trained from scratch on each demo segment alone;
+// models/trainer/scratch.hpp). The baseline needs the trainer (libtorch); a build without it reports
+// the baseline as unavailable.
 
 #include <sys/stat.h>
 
@@ -78,6 +79,8 @@ struct FlightRow {
   BaselineRow baseline;
 };
 
+constexpr double kDemoFps = 4.0;  // the simulator's clips (DESIGN.md section 10)
+
 bool make_dir(const std::string& p) { return mkdir(p.c_str(), 0755) == 0 || errno == EEXIST; }
 const char* style_text(int s) { return film::to_string(static_cast<film::Style>(s)); }
 
@@ -116,10 +119,13 @@ void fly_baseline(const imitation::DemoInput& demo, const std::string& dir, cons
     tr::ScratchConfig cfg;
     cfg.steps = steps;
     for (std::size_t i = 0; i < sf.n_segments; ++i) {
-      // Segment i holds snippets [s0, s1): its start_s is a snippet start (stride 4 frames at 4 fps = 1 s).
-      const int s0 = static_cast<int>(std::lround(sf.segments[i].start_s * 4.0 / 4.0));
-      const int s1 = i + 1 < sf.n_segments ? static_cast<int>(std::lround(sf.segments[i + 1].start_s * 4.0 / 4.0))
-                                           : clip.snippets();
+      // Segment i holds snippets [s0, s1): its start_s is a snippet start, one every kSnippetStride
+      // frames of the 4 fps demo.
+      const auto snippet_at = [](float start_s) {
+        return static_cast<int>(std::lround(start_s * kDemoFps / static_cast<double>(models::features::kSnippetStride)));
+      };
+      const int s0 = snippet_at(sf.segments[i].start_s);
+      const int s1 = i + 1 < sf.n_segments ? snippet_at(sf.segments[i + 1].start_s) : clip.snippets();
       cfg.seed = 1 + i;  // fixed: the same demo gets the same networks
       tr::ScratchResult r = tr::train_scratch_segment(*shipped, shipped_digest, clip, s0, s1, cfg);
       b.tuples.push_back(r.tuples);
@@ -128,10 +134,10 @@ void fly_baseline(const imitation::DemoInput& demo, const std::string& dir, cons
       b.initial_loss.push_back(r.initial_loss);
       b.final_loss.push_back(r.final_loss);
       const std::string blob_path = bdir + "/scratch_segment" + std::to_string(i) + ".imfb";
-      if (std::FILE* f = std::fopen(blob_path.c_str(), "wb")) {
-        std::fwrite(r.blob.data(), 1, r.blob.size(), f);
-        std::fclose(f);
-      }
+      std::FILE* f = std::fopen(blob_path.c_str(), "wb");
+      bool written = f != nullptr && std::fwrite(r.blob.data(), 1, r.blob.size(), f) == r.blob.size();
+      if (f != nullptr) written = std::fclose(f) == 0 && written;
+      if (!written) throw std::runtime_error("cannot write " + blob_path + ": " + std::strerror(errno) + " (disk full?)");
       blobs.push_back(std::move(r.blob));
     }
     imitation::JobOptions o = proposed;
@@ -214,7 +220,7 @@ int run(int argc, char** argv) {
   cli::Args args;
   if (!args.parse(argc, argv, 1, kOptions, kNumOptions)) return fail(cli::kExitUsage, cmd, "%s", args.error());
   if (args.help()) {
-    cli::print_help(cmd, "[--scenes N] [--styles LIST] [--mixed N] [--out DIR] [--no-baseline] [--baseline-single] [--json]",
+    cli::print_help(cmd, "[--scenes N] [--styles LIST] [--mixed N] [--seed-offset K] [--out DIR] [--no-baseline] [--baseline-single] [--json]",
                     "Closed-loop evaluation (paper Tables 4 and 5): per style, N demos imitated in new scenes,\n"
                     "judged by the style network and by the simulator's geometric style tests; then mixed demos,\n"
                     "each also flown by the scratch baseline (Huang et al. 2019: action networks trained from\n"
