@@ -7,9 +7,9 @@
 //     static __m256i second(__m256i xv);   // the per-call input transform (|x|, or x XOR 0x80)
 //     struct X { ... };                    // one 32-byte input block (x and/or second(x))
 //     static X load(const std::int8_t* xs, const std::int8_t* as);
-//     static __m256i mac(__m256i acc, const X& x, __m256i w);   // row-major: acc += 4-byte dots
-//     static __m256i mac4(__m256i acc, const std::int8_t* xs, const std::int8_t* as, __m256i w);
-//   };                                     // interleaved: 4 input bytes broadcast, 8 rows at once
+//     static X bcast4(const std::int8_t* xs, const std::int8_t* as);  // 4 input bytes to all lanes
+//     static __m256i mac(__m256i acc, const X& x, __m256i w);   // acc += 4-byte dots, lane by lane
+//   };
 // Why this exists (kernels/qnn/README.md, "Fused x86 path"): at batch 1 the small layers (64->7,
 // 96->5) were dominated by fixed costs: the input memcpy, two dispatches, an int32 round trip through
 // memory, a scalar requantisation tail for < 8 outputs and a per-output narrowing loop.
@@ -63,24 +63,34 @@ inline __m256i hsum8(const __m256i* a) {
 }
 
 // Full groups of 8 rows are stored interleaved (configure(), kernels/qnn/README.md "Data layout"):
-// 32-byte chunk c of group g holds W[8g + j][4c .. 4c + 3] at bytes 4j .. 4j + 3. One Dot::mac4 on a
-// chunk and the 4 input bytes x[4c .. 4c + 3] broadcast to all lanes leaves row j's 4-product sum in
-// int32 lane j, so the accumulator already is the 8 row sums: no horizontal reduction, no per-row
-// loads, and the |x| (or x XOR 0x80) the products need is computed once per call, in prepare_input.
-inline __m256i group8_interleaved(const std::int8_t* w, const std::int8_t* xs, const std::int8_t* as,
-                                  std::size_t chunks) {
-  // Four accumulators: the adds of consecutive chunks do not wait on each other.
-  __m256i a0 = _mm256_setzero_si256();
-  __m256i a1 = _mm256_setzero_si256();
-  __m256i a2 = _mm256_setzero_si256();
-  __m256i a3 = _mm256_setzero_si256();
-  for (std::size_t c = 0; c < chunks; c += 4) {  // bounded: chunks = stride / 4, a multiple of 8
-    a0 = Dot::mac4(a0, xs + 4 * c, as + 4 * c, ld32(w + 32 * c));
-    a1 = Dot::mac4(a1, xs + 4 * c + 4, as + 4 * c + 4, ld32(w + 32 * c + 32));
-    a2 = Dot::mac4(a2, xs + 4 * c + 8, as + 4 * c + 8, ld32(w + 32 * c + 64));
-    a3 = Dot::mac4(a3, xs + 4 * c + 12, as + 4 * c + 12, ld32(w + 32 * c + 96));
+// 32-byte chunk c of group g holds W[8g + j][4c .. 4c + 3] at bytes 4j .. 4j + 3. One Dot::mac on a
+// chunk and the 4 input bytes x[4c .. 4c + 3] broadcast to all lanes (Dot::bcast4) leaves row j's
+// 4-product sum in int32 lane j, so the accumulator already is the 8 row sums: no horizontal
+// reduction, no per-row loads, and the |x| (or x XOR 0x80) the products need is computed once per
+// call, in prepare_input.
+// kGroups groups (32 rows for 4) are walked together so that each broadcast serves kGroups chunks:
+// with one group at a time the two broadcast loads per chunk, not the multiplies, were the limit
+// (three loads per 32 products; Zen 4 and Intel cores issue two 256-bit loads per cycle).
+template <int kGroups>
+inline void groups_interleaved(const std::int8_t* w, std::size_t stride, const std::int8_t* xs, const std::int8_t* as,
+                               __m256i* acc) {
+  const std::size_t group_bytes = 8 * stride;
+  const std::size_t chunks = stride / 4;  // a multiple of 8 (stride is a multiple of 32)
+  __m256i a[kGroups][2];
+#pragma GCC unroll 4
+  for (int g = 0; g < kGroups; ++g) a[g][0] = a[g][1] = _mm256_setzero_si256();
+  for (std::size_t c = 0; c < chunks; c += 2) {  // bounded: chunks <= kMaxFcIn / 4
+    const typename Dot::X x0 = Dot::bcast4(xs + 4 * c, as + 4 * c);
+    const typename Dot::X x1 = Dot::bcast4(xs + 4 * c + 4, as + 4 * c + 4);
+#pragma GCC unroll 4
+    for (int g = 0; g < kGroups; ++g) {
+      const std::int8_t* wg = w + static_cast<std::size_t>(g) * group_bytes + 32 * c;
+      a[g][0] = Dot::mac(a[g][0], x0, ld32(wg));
+      a[g][1] = Dot::mac(a[g][1], x1, ld32(wg + 32));
+    }
   }
-  return _mm256_add_epi32(_mm256_add_epi32(a0, a1), _mm256_add_epi32(a2, a3));
+#pragma GCC unroll 4
+  for (int g = 0; g < kGroups; ++g) acc[g] = _mm256_add_epi32(a[g][0], a[g][1]);
 }
 
 // The last out % 8 rows keep the row-major layout (an interleaved partial group would need rows
@@ -198,26 +208,47 @@ inline void fc_fused_impl(const FusedFc& f, const std::int8_t* x, Out* y) {
   const __m256i zp = _mm256_set1_epi32(f.q.zero_point);
   const std::size_t rows = f.rows;
   const std::size_t stride = f.stride;
-  for (std::size_t r = 0; r < rows; r += 8) {  // bounded: rows / 8 groups
-    const std::size_t n = rows - r < 8 ? rows - r : 8;
-    const std::int8_t* w = f.w + r * stride;
-    __m256i acc;
-    switch (n) {
-      case 1: acc = group_rows<1>(w, stride, xs, as); break;
-      case 2: acc = group_rows<2>(w, stride, xs, as); break;
-      case 3: acc = group_rows<3>(w, stride, xs, as); break;
-      case 4: acc = group_rows<4>(w, stride, xs, as); break;
-      case 5: acc = group_rows<5>(w, stride, xs, as); break;
-      case 6: acc = group_rows<6>(w, stride, xs, as); break;
-      case 7: acc = group_rows<7>(w, stride, xs, as); break;
-      default: acc = group8_interleaved(w, xs, as, stride / 4); break;
-    }
+  // Requantises and stores n (1..8) rows' sums starting at row r.
+  const auto finish = [&](std::size_t r, std::size_t n, __m256i acc) {
     const __m256i mask = lane_mask(n);
     acc = _mm256_add_epi32(acc, ld_n(f.bias + r, n, mask));
     const __m256i v = requant8<kShl>(acc, ld_n(f.q.multiplier + r, n, mask), ld_n(f.q.left_shift + r, n, mask),
                                      ld_n(f.q.right_shift + r, n, mask), vlo, vhi, zp);
     store_n(y + r, v, n, mask);
+  };
+  const std::size_t full_groups = rows / 8;
+  std::size_t g = 0;
+  __m256i acc[4];
+  for (; g + 4 <= full_groups; g += 4) {  // bounded: rows / 32 passes
+    groups_interleaved<4>(f.w + 8 * g * stride, stride, xs, as, acc);
+#pragma GCC unroll 4
+    for (int k = 0; k < 4; ++k) finish(8 * (g + static_cast<std::size_t>(k)), 8, acc[k]);
   }
+  const std::size_t left_groups = full_groups - g;
+  if (left_groups > 0) {
+    const std::int8_t* w = f.w + 8 * g * stride;
+    switch (left_groups) {
+      case 1: groups_interleaved<1>(w, stride, xs, as, acc); break;
+      case 2: groups_interleaved<2>(w, stride, xs, as, acc); break;
+      default: groups_interleaved<3>(w, stride, xs, as, acc); break;
+    }
+    for (std::size_t k = 0; k < left_groups; ++k) finish(8 * (g + k), 8, acc[k]);  // bounded: <= 3
+  }
+  const std::size_t r = 8 * full_groups;
+  const std::size_t n = rows - r;
+  if (n == 0) return;
+  const std::int8_t* w = f.w + r * stride;
+  __m256i tail;
+  switch (n) {
+    case 1: tail = group_rows<1>(w, stride, xs, as); break;
+    case 2: tail = group_rows<2>(w, stride, xs, as); break;
+    case 3: tail = group_rows<3>(w, stride, xs, as); break;
+    case 4: tail = group_rows<4>(w, stride, xs, as); break;
+    case 5: tail = group_rows<5>(w, stride, xs, as); break;
+    case 6: tail = group_rows<6>(w, stride, xs, as); break;
+    default: tail = group_rows<7>(w, stride, xs, as); break;
+  }
+  finish(r, n, tail);
 }
 
 template <typename Out>

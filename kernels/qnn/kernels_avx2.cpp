@@ -44,13 +44,12 @@ struct Dot {
     const __m256i p = _mm256_maddubs_epi16(x.ax, _mm256_sign_epi8(w, x.xv));
     return _mm256_add_epi32(acc, _mm256_madd_epi16(p, _mm256_set1_epi16(1)));
   }
-  static __m256i mac4(__m256i acc, const std::int8_t* xs, const std::int8_t* as, __m256i w) {
+  static X bcast4(const std::int8_t* xs, const std::int8_t* as) {
     std::int32_t xi;
     std::int32_t ai;
     std::memcpy(&xi, xs, 4);
     std::memcpy(&ai, as, 4);
-    const __m256i p = _mm256_maddubs_epi16(_mm256_set1_epi32(ai), _mm256_sign_epi8(w, _mm256_set1_epi32(xi)));
-    return _mm256_add_epi32(acc, _mm256_madd_epi16(p, _mm256_set1_epi16(1)));
+    return X{_mm256_set1_epi32(ai), _mm256_set1_epi32(xi)};
   }
 };
 

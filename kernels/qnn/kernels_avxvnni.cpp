@@ -32,10 +32,10 @@ struct Dot {
   static __m256i second(__m256i xv) { return _mm256_xor_si256(xv, _mm256_set1_epi8(static_cast<char>(0x80))); }
   static X load(const std::int8_t*, const std::int8_t* as) { return X{ld(as)}; }
   static __m256i mac(__m256i acc, const X& x, __m256i w) { return _mm256_dpbusd_avx_epi32(acc, x.ux, w); }
-  static __m256i mac4(__m256i acc, const std::int8_t*, const std::int8_t* as, __m256i w) {
+  static X bcast4(const std::int8_t*, const std::int8_t* as) {
     std::int32_t ai;
     std::memcpy(&ai, as, 4);
-    return _mm256_dpbusd_avx_epi32(acc, _mm256_set1_epi32(ai), w);
+    return X{_mm256_set1_epi32(ai)};
   }
 };
 
