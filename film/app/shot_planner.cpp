@@ -47,7 +47,7 @@ Action sanitize_action(const float next[7]) {
 }
 
 Waypoint plan_next_waypoint(const FilmConfig& config, const PlannerConfig& planner, const CameraPose& pose, Vec3 q,
-                            const Action* action, bool assist) {
+                            const Action* action, PlanRules rules) {
   Action act = action != nullptr ? *action : Action{};
   Waypoint wp = plan_waypoint(planner, config.intrinsics, pose, q, act);
   if (action == nullptr) {
@@ -55,10 +55,10 @@ Waypoint plan_next_waypoint(const FilmConfig& config, const PlannerConfig& plann
     wp.moved = false;
   }
   if (!finite(q)) return wp;
-  if (action != nullptr) keep_distance(planner, pose, q, wp);
+  if (action != nullptr && rules.keep_distance) keep_distance(planner, pose, q, wp);
   // Framing assist: the network's w turns the camera as the demo's camera turned; this keeps the
   // subject in the picture against the drift that an open-loop w accumulates.
-  if (action != nullptr && !assist) return wp;
+  if (action != nullptr && !rules.framing_assist) return wp;
   const double gain = action != nullptr ? config.framing_gain : 1.0;
   const double db = config.framing_dead_band_rad;
   const Vec3 d = q - wp.position_m;
@@ -73,6 +73,15 @@ Waypoint plan_next_waypoint(const FilmConfig& config, const PlannerConfig& plann
   if (ep < -db) wp.gimbal_pitch_rad += gain * (ep + db);
   wp.gimbal_pitch_rad = clamp(wp.gimbal_pitch_rad, planner.min_gimbal_pitch_rad, planner.max_gimbal_pitch_rad);
   return wp;
+}
+
+PlanRules plan_rules_for(Style style) {
+  PlanRules r;
+  if (style == Style::kFlyThrough) {
+    r.framing_assist = false;
+    r.keep_distance = false;
+  }
+  return r;
 }
 
 }  // namespace imitfilm::film::app

@@ -283,12 +283,11 @@ void CameraMotionTask::run(rt::TaskContext& ctx) {
     const double ahead_s = a.planner_.step_s;
     Vec3 q = a.subject_filter_.predict(ahead_s);
     q.z += a.config_.subject_height_m / 2.0;
-    // A fly-through passes the subject without turning to it (DESIGN.md section 10): its segments fly
-    // without the framing assist (measured in film/app/README.md, "Framing").
-    const bool assist = a.style_.segments[a.vision_.segment < kMaxSegments ? a.vision_.segment : 0].style !=
-                        static_cast<std::uint8_t>(Style::kFlyThrough);
+    // Per segment: a fly-through flies the ray search alone (shot_planner.hpp, PlanRules).
+    const std::uint8_t style = a.style_.segments[a.vision_.segment < kMaxSegments ? a.vision_.segment : 0].style;
+    const PlanRules rules = style < kNumStyles ? plan_rules_for(static_cast<Style>(style)) : PlanRules{};
     const Waypoint wp =
-        plan_next_waypoint(a.config_, a.planner_, pose, q, a.have_action_ ? &a.action_ : nullptr, assist);
+        plan_next_waypoint(a.config_, a.planner_, pose, q, a.have_action_ ? &a.action_ : nullptr, rules);
     o.waypoint = wp;
     o.have_waypoint = true;
     o.action = a.have_action_ ? a.action_ : Action{};

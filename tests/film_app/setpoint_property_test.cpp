@@ -116,8 +116,10 @@ TEST(SetpointProperty, FAPP021_WaypointIsFiniteForAnyActionAndSubjectCentre) {
     const Vec3 q{g.wild(pose.position_m.x + g.uni(-40, 40)), g.wild(pose.position_m.y + g.uni(-40, 40)),
                  g.wild(g.uni(0.0, 2.0))};
     const bool with_action = g.chance(0.9);
-    const bool assist = g.chance(0.7);  // false: a fly-through segment (FAPP-036)
-    const Waypoint wp = plan_next_waypoint(config, planner, pose, q, with_action ? &act : nullptr, assist);
+    PlanRules rules;  // both off: a fly-through segment (FAPP-036)
+    rules.framing_assist = g.chance(0.7);
+    rules.keep_distance = g.chance(0.7);
+    const Waypoint wp = plan_next_waypoint(config, planner, pose, q, with_action ? &act : nullptr, rules);
     ASSERT_TRUE(finite(wp.position_m) && fin(wp.yaw_rad) && fin(wp.gimbal_pitch_rad)) << "case " << i;
     ASSERT_LE(std::fabs(wp.yaw_rad), kPi + 1e-12) << "case " << i;
     ASSERT_GE(wp.gimbal_pitch_rad, planner.min_gimbal_pitch_rad) << "case " << i;
@@ -147,16 +149,49 @@ TEST(SetpointProperty, FAPP036_FlyThroughSegmentsFlyWithoutTheFramingAssist) {
   const Vec3 q{10.0 * std::cos(kPi / 3), 10.0 * std::sin(kPi / 3), 1.0};
   const float raw[7] = {0.0f, 0.0f, 0.1f, 1.0f, 0.0f, 0.0f, 0.1f};  // yaw rate 0.1 rad/s, forward
   const Action act = sanitize_action(raw);
-  const Waypoint plain = plan_next_waypoint(config, planner, pose, q, &act, false);
+  const PlanRules fly_through = plan_rules_for(Style::kFlyThrough);
+  ASSERT_FALSE(fly_through.framing_assist);
+  const Waypoint plain = plan_next_waypoint(config, planner, pose, q, &act, fly_through);
   EXPECT_NEAR(plain.yaw_rad, 0.1 * planner.step_s, 1e-7);  // w came in as a float
   EXPECT_DOUBLE_EQ(plain.gimbal_pitch_rad, -0.2);
-  const Waypoint assisted = plan_next_waypoint(config, planner, pose, q, &act, true);
+  PlanRules assist_only = fly_through;
+  assist_only.framing_assist = true;
+  const Waypoint assisted = plan_next_waypoint(config, planner, pose, q, &act, assist_only);
   EXPECT_GT(assisted.yaw_rad, plain.yaw_rad + 0.1);
   EXPECT_EQ(assisted.position_m.x, plain.position_m.x);  // the assist turns the camera, it does not move it
-  const Waypoint start_off = plan_next_waypoint(config, planner, pose, q, nullptr, false);
-  const Waypoint start_on = plan_next_waypoint(config, planner, pose, q, nullptr, true);
+  const Waypoint start_off = plan_next_waypoint(config, planner, pose, q, nullptr, fly_through);
+  const Waypoint start_on = plan_next_waypoint(config, planner, pose, q, nullptr, PlanRules{});
   EXPECT_EQ(start_off.yaw_rad, start_on.yaw_rad);
   EXPECT_GT(start_off.yaw_rad, 0.5);
+}
+
+// A fly-through segment flies the ray search of DESIGN.md section 7 alone: subject 10 m straight
+// ahead, the network asks for a small subject (a distance far beyond it) and forward travel. The ray's
+// nearest point at that distance lies past the subject, so the fly-through waypoint goes the whole
+// step forward, towards and on over the subject; distance keeping (every other style) pulls it back
+// towards the near-side distance instead, and the framing rules are those of FAPP-036.
+TEST(SetpointProperty, FAPP037_FlyThroughSegmentsFlyOnAlongTheRayWithoutDistanceKeeping) {
+  PlannerConfig planner{};
+  planner.step_s = 0.25;
+  static FilmConfig config;
+  config = FilmConfig{};
+  const CameraPose pose{Vec3{0.0, 0.0, 5.0}, 0.0, -0.2};
+  const Vec3 q{10.0, 0.0, 1.0};
+  const float raw[7] = {0.0f, 0.0f, 0.0f, 1.0f, 0.0f, 0.0f, 0.03f};  // forward, subject 3 % of the image
+  const Action act = sanitize_action(raw);
+  const PlanRules fly_through = plan_rules_for(Style::kFlyThrough);
+  EXPECT_FALSE(fly_through.keep_distance);
+  const Waypoint flown = plan_next_waypoint(config, planner, pose, q, &act, fly_through);
+  EXPECT_GT(flown.target_distance_m, 20.0);
+  EXPECT_DOUBLE_EQ(flown.position_m.x, planner.max_speed_m_s * planner.step_s);  // the whole step, along v
+  EXPECT_DOUBLE_EQ(flown.position_m.y, 0.0);
+  EXPECT_DOUBLE_EQ(flown.position_m.z, 5.0);
+  for (Style other : {Style::kFlyBy, Style::kFollow, Style::kOrbiting, Style::kSuperDolly}) {
+    const PlanRules rules = plan_rules_for(other);
+    EXPECT_TRUE(rules.keep_distance && rules.framing_assist) << to_string(other);
+    const Waypoint kept = plan_next_waypoint(config, planner, pose, q, &act, rules);
+    EXPECT_LT(kept.position_m.x, flown.position_m.x - 1.0) << to_string(other);
+  }
 }
 
 TEST(SetpointProperty, FAPP022_RandomNanAndInfiniteNetworkOutputsNeverLeaveTheRuntimeOutOfLimits) {
