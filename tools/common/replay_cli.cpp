@@ -15,15 +15,17 @@ namespace {
 void hex64(std::uint64_t v, char out[17]) { std::snprintf(out, 17, "%016" PRIx64, v); }
 }  // namespace
 
-int run_replay_command(const char* tool_and_command, int argc, char** argv) {
+int run_replay_command(const char* tool_and_command, int argc, char** argv, const ReplayOption* extra) {
   Args args;
-  if (!args.parse(argc, argv, 1, nullptr, 0)) return fail(kExitUsage, tool_and_command, "%s", args.error());
+  const OptionSpec* specs = extra != nullptr ? &extra->spec : nullptr;
+  const std::size_t n_specs = extra != nullptr ? 1 : 0;
+  if (!args.parse(argc, argv, 1, specs, n_specs)) return fail(kExitUsage, tool_and_command, "%s", args.error());
   if (args.help()) {
-    print_help(tool_and_command, "LOG [--json]",
+    print_help(tool_and_command, extra != nullptr ? "LOG [options] [--json]" : "LOG [--json]",
                "Replays a flight log on virtual time: feeds its inputs and schedule back through the task set it\n"
                "names, compares every output with the logged one, and prints the output digest and deadline\n"
                "misses. Exit status 0 when every output matches, 1 when any differs.",
-               nullptr, 0);
+               specs, n_specs);
     return kExitOk;
   }
   if (args.positional_count() != 1) {
@@ -58,9 +60,13 @@ int run_replay_command(const char* tool_and_command, int argc, char** argv) {
                 report.info.app_name);
   }
   char err[256] = {};
-  if (!app->configure_for_replay(report.config.app_config, report.config.app_config_size, err, sizeof err)) {
+  if (extra != nullptr && !extra->before(args.value(extra->spec.name), report.info.app_name, err, sizeof err)) {
     return fail(kExitUsage, tool_and_command, "'%s': %s", path, err);
   }
+  const bool configured =
+      app->configure_for_replay(report.config.app_config, report.config.app_config_size, err, sizeof err);
+  if (extra != nullptr) extra->after(configured, err, sizeof err);
+  if (!configured) return fail(kExitUsage, tool_and_command, "'%s': %s", path, err);
   if (!replayer.run(*app, report)) return fail(kExitUsage, tool_and_command, "%s", report.error);
 
   char digest[17], logged[17];

@@ -2,9 +2,24 @@
 // `replay LOG [--json]`, shared by the host tool (imitfilm replay) and the board binary
 // (imitfilm-flight replay) so both print the very same report for the same log.
 
+#include <cstddef>
+
+#include "tools/common/args.hpp"
+
 namespace imitfilm::cli {
 
+// One extra option a tool adds to its `replay` (the host tool's --action-override; the board binary
+// adds none): `before` runs with the option's value (nullptr when it was not given) and the name of
+// the app the log was written by, just before configure_for_replay; false refuses the replay with
+// what `err` says. `after` runs right after configure_for_replay, told whether it succeeded, and may
+// replace `err` with a more precise reason.
+struct ReplayOption {
+  OptionSpec spec;
+  bool (*before)(const char* value, const char* app_name, char* err, std::size_t err_size);
+  void (*after)(bool configured, char* err, std::size_t err_size);
+};
+
 // argv[0] is the command name. Apps the log may name must be registered with rt::AppRegistry first.
-int run_replay_command(const char* tool_and_command, int argc, char** argv);
+int run_replay_command(const char* tool_and_command, int argc, char** argv, const ReplayOption* extra = nullptr);
 
 }  // namespace imitfilm::cli
