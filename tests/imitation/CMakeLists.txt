@@ -35,9 +35,12 @@ if(IMITFILM_HOST_TOOLS AND NOT CMAKE_CROSSCOMPILING AND TARGET imitfilm_imitatio
     add_test(NAME imitation_cli_bad_input
              COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_imitate_bad_input_test.sh $<TARGET_FILE:imitfilm>
                      ${CMAKE_CURRENT_BINARY_DIR}/cli_work)
-    # IMT-060..IMT-062: `imitfilm replay --action-override` (a scratch-baseline flight's log).
-    add_test(NAME imitation_cli_replay_override
-             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_replay_override_test.sh $<TARGET_FILE:imitfilm>
-                     ${CMAKE_CURRENT_BINARY_DIR}/replay_work)
+    # IMT-060..IMT-062: `imitfilm replay --action-override` (a scratch-baseline flight's log: the
+    # baseline is trained, so only in builds with the trainer; the ASan build has none).
+    if(TARGET imitfilm_trainer)
+      add_test(NAME imitation_cli_replay_override
+               COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_replay_override_test.sh $<TARGET_FILE:imitfilm>
+                       ${CMAKE_CURRENT_BINARY_DIR}/replay_work)
+    endif()
   endif()
 endif()
