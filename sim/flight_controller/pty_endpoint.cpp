@@ -3,6 +3,7 @@
 #include <errno.h>
 #include <fcntl.h>
 #include <poll.h>
+#include <sys/ioctl.h>
 #include <stdlib.h>
 #include <termios.h>
 #include <unistd.h>
@@ -69,6 +70,33 @@ std::size_t PtyEndpoint::write(const std::uint8_t* data, std::size_t n) {
   if (master_ < 0 || n == 0) return 0;
   const ssize_t w = ::write(master_, data, n);
   return w > 0 ? static_cast<std::size_t>(w) : 0;
+}
+
+namespace {
+std::size_t readable(int fd) {
+  int n = 0;
+  if (fd < 0 || ::ioctl(fd, FIONREAD, &n) != 0 || n < 0) return 0;
+  return static_cast<std::size_t>(n);
+}
+bool wait_for(int fd, std::size_t n, int timeout_ms) {
+  if (fd < 0) return true;
+  // Polls every 200 us: POLLIN says only that one byte is there, not n. Bounded by timeout_ms.
+  const int rounds = timeout_ms > 0 ? timeout_ms * 5 : 0;
+  for (int i = 0; i <= rounds; ++i) {
+    if (readable(fd) >= n) return true;
+    if (i < rounds) ::usleep(200);
+  }
+  return false;
+}
+}  // namespace
+
+std::size_t PtyEndpoint::readable_at_master() const { return readable(master_); }
+std::size_t PtyEndpoint::readable_at_slave() const { return readable(slave_keep_); }
+bool PtyEndpoint::wait_readable_at_master(std::size_t n, int timeout_ms) const {
+  return wait_for(master_, n, timeout_ms);
+}
+bool PtyEndpoint::wait_readable_at_slave(std::size_t n, int timeout_ms) const {
+  return wait_for(slave_keep_, n, timeout_ms);
 }
 
 bool PtyEndpoint::wait_readable(int timeout_ms) {

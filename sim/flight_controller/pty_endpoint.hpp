@@ -35,6 +35,18 @@ class PtyEndpoint {
   std::size_t write(const std::uint8_t* data, std::size_t n);
   bool wait_readable(int timeout_ms);
 
+  // Bytes waiting to be read at each end: at the master (what the runtime wrote, not yet read by
+  // the FC) and at the slave (what the FC wrote, not yet read by the runtime; the tty's input queue
+  // is shared by every fd of the slave, so the endpoint's own fd sees the runtime's). 0 when closed.
+  std::size_t readable_at_master() const;
+  std::size_t readable_at_slave() const;
+  // Waits until at least `n` bytes are readable at that end, at most timeout_ms. A pty delivers a
+  // write asynchronously (the kernel's flip-buffer work), so "written" is not yet "readable"; a
+  // lockstep harness waits for all of it, or its flights depend on the machine's load. True when
+  // they arrived (or the pty is closed: nothing will), false on timeout.
+  bool wait_readable_at_master(std::size_t n, int timeout_ms) const;
+  bool wait_readable_at_slave(std::size_t n, int timeout_ms) const;
+
  private:
   int master_ = -1;
   int slave_keep_ = -1;

@@ -78,6 +78,9 @@ class SimFlightController {
   std::uint32_t rate_hz(unsigned item) const;
   const SimFcStats& stats() const { return stats_; }
   bool wait_readable(int timeout_ms) { return pty_.wait_readable(timeout_ms); }
+  // The pty's two ends (PtyEndpoint): bytes the runtime has yet to read, bytes the FC has yet to
+  // read, and waits until at least n are there.
+  const PtyEndpoint& pty() const { return pty_; }
   // Output bytes written to the pty during the last step().
   std::size_t bytes_written_last_step() const { return written_last_step_; }
 

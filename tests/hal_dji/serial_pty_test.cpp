@@ -74,6 +74,41 @@ TEST(SerialPort, RawModeAllByteValuesBothWays) {  // SER-001, SER-002
   EXPECT_EQ(std::memcmp(got.data(), all, sizeof all), 0);
 }
 
+// SER-008: the simulator's end counts what is queued at each end of the pty, so a lockstep
+// harness can wait until a whole write is readable (tools/imitation's flight loop does): a write
+// from either side becomes readable in full at the other, reads take it away, waiting for more than
+// was written times out, and a closed endpoint has nothing to wait for.
+TEST(SerialPort, PtyEndpointCountsWhatEachEndHasYetToRead) {  // SER-008
+  PtyEndpoint pty;
+  ASSERT_TRUE(pty.open()) << pty.error();
+  ser::SerialPort port;
+  ASSERT_EQ(port.open(pty.slave_path().c_str()), ser::SerialStatus::kOk);
+  EXPECT_EQ(pty.readable_at_slave(), 0u);
+  EXPECT_EQ(pty.readable_at_master(), 0u);
+  std::uint8_t data[300];
+  for (int i = 0; i < 300; ++i) data[i] = static_cast<std::uint8_t>(i * 7);
+  ASSERT_EQ(pty.write(data, 300), 300u);
+  EXPECT_TRUE(pty.wait_readable_at_slave(300, 2000));
+  EXPECT_EQ(pty.readable_at_slave(), 300u);
+  EXPECT_FALSE(pty.wait_readable_at_slave(301, 20));
+  std::uint8_t buf[512];
+  std::size_t got = 0;
+  for (int tries = 0; tries < 10 && got < 300; ++tries) {
+    const auto r = port.read(buf + got, sizeof buf - got);
+    if (r.status == IoStatus::kOk) got += r.bytes;
+  }
+  EXPECT_EQ(got, 300u);
+  EXPECT_EQ(pty.readable_at_slave(), 0u);
+  ASSERT_EQ(port.write(data, 120).bytes, 120u);
+  EXPECT_TRUE(pty.wait_readable_at_master(120, 2000));
+  EXPECT_EQ(pty.readable_at_master(), 120u);
+  EXPECT_EQ(pty.read(buf, sizeof buf), 120u);
+  EXPECT_EQ(pty.readable_at_master(), 0u);
+  pty.close();
+  EXPECT_EQ(pty.readable_at_slave(), 0u);
+  EXPECT_TRUE(pty.wait_readable_at_master(1, 0));
+}
+
 TEST(SerialPort, ClearErrors) {  // SER-003
   ser::SerialPort port;
   EXPECT_EQ(port.open("/dev/imitfilm-no-such-tty"), ser::SerialStatus::kNotFound);

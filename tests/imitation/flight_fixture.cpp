@@ -53,7 +53,9 @@ std::vector<std::uint8_t> orbiting_style_file(const std::string& dir, double seg
 std::string describe(const FlightResult& r) {
   std::ostringstream s;
   s << "flight " << r.flight_s << " s, final " << film::to_string(r.final_state) << ", link "
-    << film::app::to_string(r.final_phase) << (r.ok ? "" : ", error: " + r.error) << "\n";
+    << film::app::to_string(r.final_phase) << (r.ok ? "" : ", error: " + r.error);
+  if (r.pty_delivery_timeouts > 0) s << ", " << r.pty_delivery_timeouts << " pty delivery timeouts (a starved machine)";
+  s << "\n";
   for (const SafetyTransition& t : r.transitions) {
     char line[128];
     std::snprintf(line, sizeof line, "  t=%6.2f %-7s (%s)\n", t.t_s, film::to_string(t.state), film::to_string(t.reason));

@@ -139,6 +139,36 @@ std::string unique_pty_path() {
   return "/tmp/imitfilm-sim-fc-" + std::to_string(::getpid()) + "-" + std::to_string(counter++);
 }
 
+// The runtime's end of the DJI link as the app sees it: the SerialLink, plus a count of the bytes
+// the runtime wrote, so that the lockstep loop can wait until all of them are readable at the FC's
+// end (PtyEndpoint::wait_readable_at_master; a pty delivers asynchronously).
+class CountingStream final : public hal::ByteStream {
+ public:
+  explicit CountingStream(hal::ByteStream& inner) : inner_(inner) {}
+  hal::IoResult read(std::uint8_t* buffer, std::size_t capacity) override { return inner_.read(buffer, capacity); }
+  hal::IoResult write(const std::uint8_t* data, std::size_t size) override {
+    const hal::IoResult r = inner_.write(data, size);
+    written_ += r.bytes;
+    return r;
+  }
+  bool wait_readable(int timeout_ms) override { return inner_.wait_readable(timeout_ms); }
+  std::uint64_t written() const { return written_; }
+
+ private:
+  hal::ByteStream& inner_;
+  std::uint64_t written_ = 0;
+};
+
+// How long the loop waits for bytes written to the pty to become readable at the other end. They
+// take microseconds on an idle machine; a fixed 20 ms wait for "any byte" was occasionally too
+// short under load (a flight's link then started a tick later, and the flight did not repeat).
+constexpr int kPtyDeliveryTimeoutMs = 2000;
+// A reader that keeps up (the runtime's link task reads every 10 ms tick) has a few hundred bytes
+// queued at most. More than this means nobody is reading that end (the runtime's old fd after a
+// reconnect, until it reopens): the tty's 4 KiB input buffer then fills and the rest of a write can
+// never become readable, so the loop does not wait for it.
+constexpr std::size_t kPtyQueueWaitLimit = 2048;
+
 }  // namespace
 
 bool make_action_override(const std::vector<std::vector<std::uint8_t>>& blobs, fa::ActionNetOverride& o) {
@@ -228,7 +258,8 @@ FlightResult fly(const FlightSetup& setup) {
   config.inject_every = setup.inject_every;
   config.inject_cost_us = setup.inject_cost_us;
   fa::FilmDevices devices;
-  devices.dji = &serial;
+  CountingStream counted_serial(serial);
+  devices.dji = &counted_serial;
   devices.dji_supervisor = &serial;
   devices.can = runtime_node;
   devices.camera = camera.get();
@@ -292,7 +323,6 @@ FlightResult fly(const FlightSetup& setup) {
   cv::Mat luma;
   std::vector<sim::Box> person;
   film::SafetyState last_state = film::SafetyState::kActive;
-  std::uint64_t fc_bytes_seen = 0;
   const std::uint64_t max_ticks = static_cast<std::uint64_t>(max_s * 100.0);
   if (setup.seal_allocations) rt::alloc_guard::seal();
   const std::uint64_t allocations0 = rt::alloc_guard::flight_code_allocations_after_seal();
@@ -337,8 +367,15 @@ FlightResult fly(const FlightSetup& setup) {
     }
 
     // The world moves to now; the FC answers what the runtime sent and pushes telemetry.
+    // Everything the FC wrote is readable at the runtime's end before the runtime's next step
+    // (nothing reads the slave in between: the loop is single-threaded).
+    const std::size_t unread_at_runtime = fc.pty().readable_at_slave();
     fc.step(now_us);
-    if (fc.bytes_written_last_step() > 0) serial.wait_readable(20);
+    const std::size_t at_runtime = unread_at_runtime + fc.bytes_written_last_step();
+    if (fc.bytes_written_last_step() > 0 && at_runtime <= kPtyQueueWaitLimit &&
+        !fc.pty().wait_readable_at_slave(at_runtime, kPtyDeliveryTimeoutMs)) {
+      ++r.pty_delivery_timeouts;
+    }
     bus.set_time_us(now_us);
     ranger.set_height_m(vehicle.drone().position_m.z());
     ranger.step(now_us);
@@ -359,6 +396,8 @@ FlightResult fly(const FlightSetup& setup) {
       if (setup.keep_frames) r.frames.push_back(luma.clone());
     }
 
+    const std::size_t unread_at_fc = fc.pty().readable_at_master();
+    const std::uint64_t written_before = counted_serial.written();
     const auto j0 = std::chrono::steady_clock::now();
     if (ex.step() != rt::ExecutorStatus::kOk) {
       r.error = "the executor stopped (flight log write failed?)";
@@ -371,10 +410,10 @@ FlightResult fly(const FlightSetup& setup) {
       r.control_tick_us.push_back(us);
     }
     // What the runtime wrote this tick must reach the FC before its next step.
-    const std::uint64_t out = app.stats().setpoints_sent;
-    if (out != fc_bytes_seen) {
-      fc_bytes_seen = out;
-      fc.wait_readable(20);
+    const std::uint64_t written = counted_serial.written() - written_before;
+    if (written > 0 && unread_at_fc + written <= kPtyQueueWaitLimit &&
+        !fc.pty().wait_readable_at_master(unread_at_fc + written, kPtyDeliveryTimeoutMs)) {
+      ++r.pty_delivery_timeouts;
     }
 
     if (tick % kVisionDivisor == 0) {

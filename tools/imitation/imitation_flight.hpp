@@ -114,6 +114,10 @@ struct FlightResult {
   double wall_s = 0.0;
   double segments_s = 0.0;                     // the style file's total duration
   std::uint64_t fc_setpoints = 0;              // setpoints the flight controller applied
+  // Steps after which bytes written to the pty were still not readable at the other end after
+  // 2 s: 0 in a flight that repeats bit for bit (a non-zero count means the machine starved the
+  // pty's delivery and the flight may differ from a rerun).
+  std::uint64_t pty_delivery_timeouts = 0;
 };
 
 FlightResult fly(const FlightSetup& setup);
