@@ -36,6 +36,7 @@ IMITFILM_COMMAND("eval", "evaluate the trained models (not in this build)", run)
 #include "models/trainer/embed.hpp"
 #include "sim/geometry/style.hpp"
 #include "tools/common/command.hpp"
+#include "tools/imitfilm/file_bytes.hpp"
 
 namespace {
 
@@ -60,21 +61,6 @@ const cli::OptionSpec kSpecs[] = {
 };
 
 const char* style_name(int s) { return sim::to_string(static_cast<sim::Style>(s)); }
-
-bool read_file(const std::string& path, std::vector<std::uint8_t>& out) {
-  std::FILE* f = std::fopen(path.c_str(), "rb");
-  if (f == nullptr) return false;
-  out.clear();
-  unsigned char buf[65536];
-  for (;;) {
-    const std::size_t n = std::fread(buf, 1, sizeof buf, f);
-    out.insert(out.end(), buf, buf + n);
-    if (n < sizeof buf) break;
-  }
-  const bool ok = std::ferror(f) == 0;
-  std::fclose(f);
-  return ok;
-}
 
 int argmax(const float* p, std::size_t n) {
   std::size_t b = 0;
@@ -223,11 +209,11 @@ int run(int argc, char** argv) {
   {
     std::vector<std::uint8_t> b;
     const std::string p = (fs::path(models_dir) / "float.imfb").string();
-    if (!read_file(p, b)) return cli::fail(cli::kExitIo, kName, "cannot read %s (train first: imitfilm train --data DIR --out %s)", p.c_str(), models_dir.c_str());
+    if (!tools::read_file_bytes(p, b)) return cli::fail(cli::kExitIo, kName, "cannot read %s (train first: imitfilm train --data DIR --out %s)", p.c_str(), models_dir.c_str());
     const auto st = models::nets::read_float_blob(b.data(), b.size(), *fm, &fh);
     if (st != models::blob::BlobStatus::kOk) return cli::fail(cli::kExitUsage, kName, "%s refused: %s", p.c_str(), models::blob::to_string(st));
     const std::string pq = (fs::path(models_dir) / "quant.imfb").string();
-    if (!read_file(pq, b)) return cli::fail(cli::kExitIo, kName, "cannot read %s", pq.c_str());
+    if (!tools::read_file_bytes(pq, b)) return cli::fail(cli::kExitIo, kName, "cannot read %s", pq.c_str());
     const auto sq = models::nets::read_quant_blob(b.data(), b.size(), *qm, &qh);
     if (sq != models::blob::BlobStatus::kOk) return cli::fail(cli::kExitUsage, kName, "%s refused: %s", pq.c_str(), models::blob::to_string(sq));
   }

@@ -17,6 +17,7 @@
 #include "tools/common/replay_cli.hpp"
 #include "tools/imitation/imitation_flight.hpp"
 #include "tools/imitfilm/apps.hpp"
+#include "tools/imitfilm/file_bytes.hpp"
 
 namespace {
 
@@ -26,22 +27,6 @@ namespace ti = imitfilm::imitation;
 std::vector<std::vector<std::uint8_t>> g_blobs;
 imitfilm::film::app::ActionNetOverride g_override;
 bool g_override_set = false;
-
-bool read_whole_file(const std::string& path, std::vector<std::uint8_t>& out, char* err, std::size_t n) {
-  std::FILE* f = std::fopen(path.c_str(), "rb");
-  if (f == nullptr) {
-    std::snprintf(err, n, "cannot read action network '%s': %s", path.c_str(), std::strerror(errno));
-    return false;
-  }
-  out.clear();
-  std::uint8_t buf[65536];
-  std::size_t got = 0;
-  while ((got = std::fread(buf, 1, sizeof buf, f)) > 0) out.insert(out.end(), buf, buf + got);
-  const bool bad = std::ferror(f) != 0;
-  std::fclose(f);
-  if (bad) std::snprintf(err, n, "cannot read action network '%s': read error", path.c_str());
-  return !bad;
-}
 
 bool set_override(const char* value, const char* app_name, char* err, std::size_t n) {
   if (value == nullptr) return true;
@@ -60,7 +45,12 @@ bool set_override(const char* value, const char* app_name, char* err, std::size_
       return false;
     }
     g_blobs.emplace_back();
-    if (!read_whole_file(path, g_blobs.back(), err, n)) return false;
+    errno = 0;
+    if (!imitfilm::tools::read_file_bytes(path, g_blobs.back())) {
+      std::snprintf(err, n, "cannot read action network '%s': %s", path.c_str(),
+                    errno != 0 ? std::strerror(errno) : "read error");
+      return false;
+    }
     if (comma == std::string::npos) break;
     start = comma + 1;
   }
