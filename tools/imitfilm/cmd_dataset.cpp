@@ -30,7 +30,7 @@ int run(int argc, char** argv) {
     return cli::fail(cli::kExitUsage, kName, "%s (see --help)", args.error());
   }
   if (args.help()) {
-    cli::print_help(kName, "imitfilm dataset --out DIR [--seed N] [--scale K] [--json]",
+    cli::print_help(kName, "--out DIR [--seed N] [--scale K] [--json]",
                     "Writes K x the paper's dataset: 146 clips (fly-by/fly-through/follow/orbiting/super-dolly\n"
                     "21/42/30/28/25, 452/976/670/587/533 s, 5-50 s each, 4 fps), split 97/49, into DIR/clips/,\n"
                     "then DIR/index.json (written last).",

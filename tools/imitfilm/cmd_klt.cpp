@@ -51,7 +51,7 @@ int run_klt(int argc, char** argv) {
     return cli::fail(cli::kExitUsage, kName, "%s; run 'imitfilm klt --help'", args.error());
   }
   if (args.help()) {
-    cli::print_help(kName, "imitfilm klt --prev A.png --next B.png --points P.txt [options]",
+    cli::print_help(kName, "--prev A.png --next B.png --points P.txt [options]",
                     "Pyramidal Lucas-Kanade (OpenCV-compatible) from A to B. Prints one line per input point:\n"
                     "'x y status error' (tracked position in B, 1 kept / 0 lost, mean |B - A| over the window).",
                     kSpecs, sizeof(kSpecs) / sizeof(kSpecs[0]));

@@ -35,7 +35,7 @@ int run(int argc, char** argv) {
     return cli::fail(cli::kExitUsage, kName, "%s (see --help)", args.error());
   }
   if (args.help()) {
-    cli::print_help(kName, "imitfilm render --style STYLE|mixed --seed N --out FILE.avi [--duration S]",
+    cli::print_help(kName, "--style STYLE|mixed --seed N --out FILE.avi [--duration S]",
                     "Renders one simulated clip at 4 fps, 640x480: FILE.avi (MJPG), FILE.y8 (exact luma frames)\n"
                     "and FILE.json (per-frame ground truth: poses, box, orientation, action a_t, style).",
                     kSpecs, sizeof kSpecs / sizeof kSpecs[0]);
