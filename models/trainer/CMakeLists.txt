@@ -5,7 +5,7 @@
 #                          scratch.cpp (the scratch baseline's data and quantisation) has no libtorch;
 #                          its training loop is in trainer.cpp.
 if(TARGET imitfilm_models_features)
-  add_library(imitfilm_trainer_data STATIC dtw.cpp embed.cpp calibrate.cpp)
+  add_library(imitfilm_trainer_data STATIC dtw.cpp embed.cpp calibrate.cpp rollout.cpp)
   imitfilm_host_code(imitfilm_trainer_data)
   target_link_libraries(imitfilm_trainer_data PUBLIC imitfilm_models_nets imitfilm_models_features)
   target_compile_definitions(imitfilm_trainer_data PUBLIC IMITFILM_HAVE_TRAINER_DATA=1

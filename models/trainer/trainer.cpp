@@ -13,6 +13,7 @@
 
 #include "models/trainer/dtw.hpp"
 #include "models/trainer/embed.hpp"
+#include "models/trainer/rollout.hpp"
 #include "models/trainer/scratch.hpp"
 
 namespace imitfilm::models::trainer {
@@ -455,10 +456,14 @@ StyleNet train_style(StyleKind kind, const std::vector<VideoEmbeddings>& vids, c
 struct ActionTuples {
   std::vector<float> v, fg, bg, ac, ac1, as, as1;
   std::int64_t n = 0;
+  // The first tuple of each run: one (content, style partner) pair, its snippet steps k = 0, 1, ...
+  // in order (tuple i + 1 continues tuple i inside a run: ac of i + 1 is ac1 of i).
+  std::vector<std::int64_t> run_begin;
 };
 
-Tensor to_tensor(std::vector<float>& d, std::int64_t n, std::size_t dim) {
-  return torch::from_blob(d.data(), {n, static_cast<std::int64_t>(dim)}, torch::kFloat32).clone();
+Tensor to_tensor(const std::vector<float>& d, std::int64_t n, std::size_t dim) {
+  // from_blob wants a mutable pointer; clone() copies before anything could write.
+  return torch::from_blob(const_cast<float*>(d.data()), {n, static_cast<std::int64_t>(dim)}, torch::kFloat32).clone();
 }
 
 ActionTuples build_action_tuples(const nets::FloatModels& m, const std::vector<VideoEmbeddings>& vids,
@@ -496,6 +501,7 @@ ActionTuples build_action_tuples(const nets::FloatModels& m, const std::vector<V
       }
       const std::vector<int> match = dtw_match(cat_c.data(), static_cast<std::size_t>(cv.steps), cat_s.data(),
                                                static_cast<std::size_t>(sv.steps), 96);
+      t.run_begin.push_back(t.n);
       for (int k = 0; k + 1 < cv.steps; ++k) {
         const int j = std::min(match[static_cast<std::size_t>(k)], sv.steps - 2);
         const auto put = [](std::vector<float>& dst, const float* src, std::size_t n) { dst.insert(dst.end(), src, src + n); };
@@ -513,10 +519,11 @@ ActionTuples build_action_tuples(const nets::FloatModels& m, const std::vector<V
   return t;
 }
 
-ActionNet train_action(ActionTuples& d, bool style_term, const TrainConfig& cfg, std::mt19937_64& rng,
-                       const std::string& stage, const ProgressFn& progress, double& final_loss) {
-  ActionNet net;
-  Adamax opt(net->parameters(), cfg.lr);
+// Epochs of the action loss on the tuples d, continuing from the net's and the optimiser's state.
+// `epoch0` and `total` only number the progress reports.
+void fit_action(ActionNet& net, Adamax& opt, ActionTuples& d, bool style_term, int epochs, const TrainConfig& cfg,
+                std::mt19937_64& rng, const std::string& stage, const ProgressFn& progress, int epoch0, int total,
+                double& final_loss) {
   const Tensor x = torch::cat({to_tensor(d.v, d.n, kStyleFeature), to_tensor(d.fg, d.n, kFgEmbedding),
                                to_tensor(d.bg, d.n, kBgEmbedding)}, 1);
   const Tensor ac = to_tensor(d.ac, d.n, kActionDim), ac1 = to_tensor(d.ac1, d.n, kActionDim);
@@ -533,7 +540,7 @@ ActionNet train_action(ActionTuples& d, bool style_term, const TrainConfig& cfg,
   std::vector<float> wv(kActionDim, 1.0f);
   wv[kActionDim - 1] = cfg.action_s_weight;
   const Tensor weights = torch::from_blob(wv.data(), {1, static_cast<std::int64_t>(kActionDim)}, torch::kFloat32).clone();
-  for (int ep = 1; ep <= cfg.action_epochs; ++ep) {
+  for (int ep = 1; ep <= epochs; ++ep) {
     std::shuffle(idx.begin(), idx.end(), rng);
     double sum = 0.0;
     int batches = 0;
@@ -558,7 +565,100 @@ ActionNet train_action(ActionTuples& d, bool style_term, const TrainConfig& cfg,
       ++batches;
     }
     final_loss = sum / std::max(1, batches);
-    if (progress) progress(stage, ep, cfg.action_epochs, final_loss);
+    if (progress) progress(stage, epoch0 + ep, total, final_loss);
+  }
+}
+
+// Data as Demonstrator (Venkatraman, Hebert and Bagnell, AAAI 2015), TRN-007: in flight a_t is the
+// network's own previous output (its w and v; s is the tracked box), so a small bias in one step's
+// change is fed back and grows over a segment. Each round rolls the current net out along every
+// run of training tuples as the flight would (the run's true a_0, then feed_back_action of each
+// prediction: rollout.hpp), and pairs every rolled-out a_k with the true a_{k+1}: the next fit then
+// teaches the net to steer back from where its own errors put it.
+// The style term keeps the partner's true actions (its tuples are the DTW-matched demo steps).
+ActionTuples rollout_tuples(ActionNet& net, const ActionTuples& d) {
+  torch::NoGradGuard ng;
+  ActionTuples r;
+  if (d.n == 0) return r;
+  const Tensor x = torch::cat({to_tensor(d.v, d.n, kStyleFeature), to_tensor(d.fg, d.n, kFgEmbedding),
+                               to_tensor(d.bg, d.n, kBgEmbedding)}, 1);
+  const Tensor ctx = net->context(x);
+  std::vector<float> ahat(d.ac);  // a_k as the rollout sees it; a run's first step is the truth
+  const std::size_t runs = d.run_begin.size();
+  std::vector<std::int64_t> run_end(runs);
+  std::int64_t longest = 0;
+  for (std::size_t r_i = 0; r_i < runs; ++r_i) {
+    run_end[r_i] = r_i + 1 < runs ? d.run_begin[r_i + 1] : d.n;
+    longest = std::max(longest, run_end[r_i] - d.run_begin[r_i]);
+  }
+  for (std::int64_t k = 0; k + 1 < longest; ++k) {
+    // Every run with a step k + 1: predict a_{k+1} from the rolled-out a_k, all runs in one batch.
+    std::vector<std::int64_t> rows;
+    for (std::size_t r_i = 0; r_i < runs; ++r_i) {
+      if (d.run_begin[r_i] + k + 1 < run_end[r_i]) rows.push_back(d.run_begin[r_i] + k);
+    }
+    if (rows.empty()) break;
+    const std::int64_t m = static_cast<std::int64_t>(rows.size());
+    const Tensor ri = torch::from_blob(rows.data(), {m}, torch::kInt64).clone();
+    Tensor a = torch::empty({m, static_cast<std::int64_t>(kActionDim)}, torch::kFloat32);
+    for (std::int64_t j = 0; j < m; ++j) {
+      std::memcpy(a.data_ptr<float>() + j * static_cast<std::int64_t>(kActionDim),
+                  ahat.data() + static_cast<std::size_t>(rows[static_cast<std::size_t>(j)]) * kActionDim, kActionDim * sizeof(float));
+    }
+    const Tensor pred = net->next(ctx.index_select(0, ri), a).contiguous();
+    const float* p = pred.data_ptr<float>();
+    for (std::int64_t j = 0; j < m; ++j) {
+      const std::size_t next_row = static_cast<std::size_t>(rows[static_cast<std::size_t>(j)] + 1);
+      // s stays the truth: in flight it is observed (the tracked box), not fed back.
+      feed_back_action(p + j * static_cast<std::int64_t>(kActionDim), d.ac[next_row * kActionDim + 6],
+                       ahat.data() + next_row * kActionDim);
+    }
+  }
+  const auto put = [](std::vector<float>& dst, const std::vector<float>& src, std::int64_t i, std::size_t n) {
+    dst.insert(dst.end(), src.begin() + i * static_cast<std::int64_t>(n), src.begin() + (i + 1) * static_cast<std::int64_t>(n));
+  };
+  for (std::size_t r_i = 0; r_i < runs; ++r_i) {
+    // Step 0 is the true a_0, already a tuple of d.
+    for (std::int64_t i = d.run_begin[r_i] + 1; i < run_end[r_i]; ++i) {
+      put(r.v, d.v, i, kStyleFeature);
+      put(r.fg, d.fg, i, kFgEmbedding);
+      put(r.bg, d.bg, i, kBgEmbedding);
+      put(r.ac, ahat, i, kActionDim);
+      put(r.ac1, d.ac1, i, kActionDim);
+      put(r.as, d.as, i, kActionDim);
+      put(r.as1, d.as1, i, kActionDim);
+      ++r.n;
+    }
+  }
+  return r;
+}
+
+void append_tuples(ActionTuples& dst, const ActionTuples& src) {
+  const auto cat = [](std::vector<float>& a, const std::vector<float>& b) { a.insert(a.end(), b.begin(), b.end()); };
+  cat(dst.v, src.v);
+  cat(dst.fg, src.fg);
+  cat(dst.bg, src.bg);
+  cat(dst.ac, src.ac);
+  cat(dst.ac1, src.ac1);
+  cat(dst.as, src.as);
+  cat(dst.as1, src.as1);
+  dst.n += src.n;
+}
+
+// The action network: cfg.action_epochs on the teacher-forced tuples, then cfg.action_rollout_rounds
+// rounds of Data as Demonstrator, each adding one rollout's tuples and fitting
+// cfg.action_rollout_epochs more epochs on the aggregate (the teacher-forced tuples stay in it).
+ActionNet train_action(const ActionTuples& base, bool style_term, const TrainConfig& cfg, std::mt19937_64& rng,
+                       const std::string& stage, const ProgressFn& progress, double& final_loss) {
+  ActionNet net;
+  Adamax opt(net->parameters(), cfg.lr);
+  const int total = cfg.action_epochs + cfg.action_rollout_rounds * cfg.action_rollout_epochs;
+  ActionTuples d = base;
+  fit_action(net, opt, d, style_term, cfg.action_epochs, cfg, rng, stage, progress, 0, total, final_loss);
+  for (int round = 0; round < cfg.action_rollout_rounds; ++round) {
+    append_tuples(d, rollout_tuples(net, base));
+    fit_action(net, opt, d, style_term, cfg.action_rollout_epochs, cfg, rng, stage, progress,
+               cfg.action_epochs + round * cfg.action_rollout_epochs, total, final_loss);
   }
   return net;
 }
@@ -625,9 +725,54 @@ TrainConfig tiny_config(std::uint64_t seed) {
   c.ae_epochs = 3;
   c.style_epochs = 8;
   c.action_epochs = 3;
+  c.action_rollout_rounds = 1;
+  c.action_rollout_epochs = 1;
   c.action_partners = 2;
   return c;
 }
+
+namespace {
+
+void run_stage(TrainReport& report, const std::string& name, int epochs, const std::function<double()>& fn) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const double loss = fn();
+  report.stages.push_back(StageLog{name, epochs, loss, seconds_since(t0)});
+}
+
+void count_training_set(const std::vector<ClipFeatures>& train, TrainReport& report) {
+  report.train_videos = static_cast<int>(train.size() * 2);  // with the flips
+  report.train_snippets = 0;
+  for (const ClipFeatures& c : train) report.train_snippets += 2 * c.snippets();
+  if (report.train_snippets == 0) throw std::runtime_error("train: no snippets (clips shorter than 8 frames)");
+}
+
+// The two action networks (proposed loss, Duan et al.'s) from the training videos' embeddings. The
+// stage seeds its own generators from cfg.seed, so retrain_actions() on a full run's encoders and
+// style network makes the same action nets as that run.
+void train_action_stages(nets::FloatModels& m, const std::vector<VideoEmbeddings>& vids, const TrainConfig& cfg,
+                         TrainReport& report, const ProgressFn& progress) {
+  constexpr std::uint64_t kActionStageSeed = 0x41c7104e5eedULL;
+  torch::manual_seed(cfg.seed ^ kActionStageSeed);
+  std::mt19937_64 rng(cfg.seed ^ kActionStageSeed);
+  const ActionTuples tuples = build_action_tuples(m, vids, cfg, rng);
+  report.action_tuples = static_cast<int>(tuples.n);
+  if (tuples.n == 0) throw std::runtime_error("train: no action tuples (each style needs two training clips)");
+  const int epochs = cfg.action_epochs + cfg.action_rollout_rounds * cfg.action_rollout_epochs;
+  run_stage(report, "action proposed", epochs, [&] {
+    double loss = 0.0;
+    ActionNet n = train_action(tuples, true, cfg, rng, "action proposed", progress, loss);
+    export_action(n, m.action);
+    return loss;
+  });
+  run_stage(report, "action Duan", epochs, [&] {
+    double loss = 0.0;
+    ActionNet n = train_action(tuples, false, cfg, rng, "action Duan", progress, loss);
+    export_action(n, m.action_duan);
+    return loss;
+  });
+}
+
+}  // namespace
 
 std::unique_ptr<nets::FloatModels> train_all(const std::vector<ClipFeatures>& train, const TrainConfig& cfg,
                                              TrainReport& report, const ProgressFn& progress) {
@@ -637,22 +782,14 @@ std::unique_ptr<nets::FloatModels> train_all(const std::vector<ClipFeatures>& tr
   std::mt19937_64 rng(cfg.seed);
   auto m = std::make_unique<nets::FloatModels>();
 
+  count_training_set(train, report);
   std::vector<ClipFeatures> aug;
   aug.reserve(train.size() * 2);
   for (const ClipFeatures& c : train) {
     aug.push_back(c);
     aug.push_back(features::flip_horizontal(c));
   }
-  report.train_videos = static_cast<int>(aug.size());
-  report.train_snippets = 0;
-  for (const ClipFeatures& c : aug) report.train_snippets += c.snippets();
-  if (report.train_snippets == 0) throw std::runtime_error("train: no snippets (clips shorter than 8 frames)");
-
-  auto stage = [&](const std::string& name, int epochs, auto&& fn) {
-    const auto t0 = std::chrono::steady_clock::now();
-    const double loss = fn();
-    report.stages.push_back(StageLog{name, epochs, loss, seconds_since(t0)});
-  };
+  auto stage = [&](const std::string& name, int epochs, auto&& fn) { run_stage(report, name, epochs, fn); };
   stage("fg_autoencoder", cfg.ae_epochs,
         [&] { return train_autoencoder(snippet_tensor(aug, false), cfg, rng, m->fg_enc, "fg_autoencoder", progress); });
   stage("bg_autoencoder", cfg.ae_epochs,
@@ -672,21 +809,19 @@ std::unique_ptr<nets::FloatModels> train_all(const std::vector<ClipFeatures>& tr
     });
   }
 
-  ActionTuples tuples = build_action_tuples(*m, vids, cfg, rng);
-  report.action_tuples = static_cast<int>(tuples.n);
-  if (tuples.n == 0) throw std::runtime_error("train: no action tuples (each style needs two training clips)");
-  stage("action proposed", cfg.action_epochs, [&] {
-    double loss = 0.0;
-    ActionNet n = train_action(tuples, true, cfg, rng, "action proposed", progress, loss);
-    export_action(n, m->action);
-    return loss;
-  });
-  stage("action Duan", cfg.action_epochs, [&] {
-    double loss = 0.0;
-    ActionNet n = train_action(tuples, false, cfg, rng, "action Duan", progress, loss);
-    export_action(n, m->action_duan);
-    return loss;
-  });
+  train_action_stages(*m, vids, cfg, report, progress);
+  report.wall_s = seconds_since(t_all);
+  return m;
+}
+
+std::unique_ptr<nets::FloatModels> retrain_actions(const std::vector<ClipFeatures>& train, const nets::FloatModels& from,
+                                                   const TrainConfig& cfg, TrainReport& report, const ProgressFn& progress) {
+  const auto t_all = std::chrono::steady_clock::now();
+  torch::set_num_threads(std::max(1, cfg.threads));
+  auto m = std::make_unique<nets::FloatModels>(from);
+  count_training_set(train, report);
+  const std::vector<VideoEmbeddings> vids = embed_all(*m, train, true, cfg.threads);
+  train_action_stages(*m, vids, cfg, report, progress);
   report.wall_s = seconds_since(t_all);
   return m;
 }

@@ -28,6 +28,8 @@ struct TrainConfig {
   int action_epochs = 30;
   int action_batch = 256;
   int action_partners = 6;     // style videos paired with each content video
+  int action_rollout_rounds = 0;    // Data-as-Demonstrator rounds after the teacher-forced epochs (README; 0: off, as shipped)
+  int action_rollout_epochs = 8;    // epochs on the aggregate after each round
   float action_input_noise = 0.0f;  // Gaussian noise on a_t, share of each component's spread (0: off)
   float action_s_weight = 1.0f;     // weight of s's error in the action loss (1: the paper's norm)
   float lambda_style = 0.7f;   // weight of the style-snippet term (paper: 0.7)
@@ -60,6 +62,13 @@ using ProgressFn = std::function<void(const std::string&, int, int, double)>;
 // float models are the trained weights with the input normalisation folded into the encoders.
 std::unique_ptr<nets::FloatModels> train_all(const std::vector<features::ClipFeatures>& train, const TrainConfig& cfg,
                                              TrainReport& report, const ProgressFn& progress = {});
+
+// Trains the two action networks again (with cfg) on the embeddings that `from`'s encoders give the
+// training clips; every other network is `from`'s. The action stage seeds its own generators, so on
+// the models of a full run with the same cfg this returns that run's models exactly.
+std::unique_ptr<nets::FloatModels> retrain_actions(const std::vector<features::ClipFeatures>& train,
+                                                   const nets::FloatModels& from, const TrainConfig& cfg,
+                                                   TrainReport& report, const ProgressFn& progress = {});
 
 // libtorch forward passes of the same nets on the same weights, for the parity test (TRN-012):
 // the maximum absolute difference to the float reference over up to max_videos clips, per net.

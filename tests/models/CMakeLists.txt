@@ -7,7 +7,7 @@ imitfilm_add_gtest(models_tests
 
 if(NOT CMAKE_CROSSCOMPILING AND TARGET imitfilm_trainer_data)
   imitfilm_add_gtest(models_host_tests
-    SOURCES features_test.cpp
+    SOURCES features_test.cpp rollout_test.cpp
     LIBS imitfilm_trainer_data imitfilm_sim_dataset)
 endif()
 

@@ -118,13 +118,30 @@ TEST(ModelsTrainer, TinyEndToEnd) {  // TRN-001..TRN-012
   EXPECT_EQ(rep.stages.size(), 8u);
   EXPECT_EQ(rep.train_videos, 20);
   EXPECT_GT(rep.action_tuples, 0);
-  EXPECT_EQ(calls, 2 * cfg.ae_epochs + 4 * cfg.style_epochs + 2 * cfg.action_epochs);
+  ASSERT_GE(cfg.action_rollout_rounds, 1);
+  EXPECT_EQ(calls, 2 * cfg.ae_epochs + 4 * cfg.style_epochs +
+                       2 * (cfg.action_epochs + cfg.action_rollout_rounds * cfg.action_rollout_epochs));
 
   // Same seed, same threads: the same weights, bit for bit (see README: what is reproducible).
   trainer::TrainReport rep2;
   auto m2 = trainer::train_all(train, cfg, rep2);
   const auto b1 = to_blob(*m), b2 = to_blob(*m2);
   EXPECT_EQ(b1, b2) << "training is not bit-reproducible for a fixed seed and thread count";
+
+  // TRN-013: retraining only the action nets on the run's own encoders and style net gives that
+  // run's models exactly (the action stage seeds its own generators); without the rollout rounds
+  // (TRN-007) the action nets come out different, and nothing else does.
+  trainer::TrainReport rep3;
+  auto m3 = trainer::retrain_actions(train, *m, cfg, rep3);
+  EXPECT_EQ(to_blob(*m3), b1) << "retrain_actions does not reproduce the full run's action networks";
+  EXPECT_EQ(rep3.stages.size(), 2u);
+  EXPECT_EQ(rep3.action_tuples, rep.action_tuples);
+  trainer::TrainConfig no_rollout = cfg;
+  no_rollout.action_rollout_rounds = 0;
+  auto m4 = trainer::retrain_actions(train, *m, no_rollout, rep3);
+  EXPECT_NE(m4->action.mlp2_b.w, m->action.mlp2_b.w) << "the rollout rounds changed nothing";
+  EXPECT_EQ(m4->style.classifier.w, m->style.classifier.w);
+  EXPECT_EQ(m4->fg_enc.w_ih, m->fg_enc.w_ih);
 
   // Float reference against libtorch on the trained weights.
   const trainer::ParityResult p = trainer::torch_parity(*m, test, 5);

@@ -18,6 +18,7 @@ IMITFILM_COMMAND("eval", "evaluate the trained models (not in this build)", run)
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <cmath>
@@ -34,6 +35,7 @@ IMITFILM_COMMAND("eval", "evaluate the trained models (not in this build)", run)
 #include "models/nets/int_networks.hpp"
 #include "models/nets/quant_blob.hpp"
 #include "models/trainer/embed.hpp"
+#include "models/trainer/rollout.hpp"
 #include "sim/geometry/style.hpp"
 #include "tools/common/command.hpp"
 #include "tools/imitfilm/file_bytes.hpp"
@@ -90,6 +92,13 @@ struct Mse {
 };
 
 using Confusion = std::array<std::array<int, kS>, kS>;  // [truth][predicted]
+
+// The rollout error of Results::mse_roll_*: models/trainer/rollout.hpp.
+void rollout(const models::fl::ActionNetwork& net, const float* v, const models::trainer::VideoEmbeddings& c, Mse& m) {
+  models::trainer::rollout_actions(net, v, c, [&](int k, const float* predicted) {
+    m.add(predicted, c.action.data() + (static_cast<std::size_t>(k) + 1) * kActionDim);
+  });
+}
 
 double accuracy(const Confusion& c, int style = -1) {
   long long ok = 0, all = 0;
@@ -170,6 +179,10 @@ struct Results {
   // Persistence: a_{t+1} = a_t. A network no better than this has learnt nothing beyond
   // "keep doing what the camera does" (the closed loop needs it to change the action).
   std::array<Mse, kS> mse_hold{};
+  // As in flight: over the whole clip the net's own previous w and v are its a_t (s is the true,
+  // observed one), from the true a_0. Table 3 feeds the true a_t at every step, which hides the
+  // drift that feedback of the net's own errors builds up (models/trainer/README.md, rollouts).
+  std::array<Mse, kS> mse_roll_prop{}, mse_roll_duan{};
   long long quant_agree = 0, quant_total = 0;
   long long prefix_agree = 0, prefix_total = 0;  // every snippet prefix of every clip (growing demo)
   long long int_paths_compared = 0, int_paths_mismatch = 0;
@@ -183,7 +196,7 @@ int run(int argc, char** argv) {
     return cli::fail(cli::kExitUsage, kName, "%s (see --help)", args.error());
   }
   if (args.help()) {
-    cli::print_help(kName, "imitfilm eval --data DIR [--models DIR] [--report DIR] --json",
+    cli::print_help(kName, "--data DIR [--models DIR] [--report DIR] --json",
                     "Evaluates trained models on the dataset's test split: confusion matrices of FG-only, BG-only,\n"
                     "FG+BG and FG+BG+Att; per-style MSE of w, v, s for the proposed loss and Duan et al.'s\n"
                     "(paper Table 3; the demo of each test clip is another test clip of the same style);\n"
@@ -315,6 +328,8 @@ int run(int argc, char** argv) {
       r.mse_quant[static_cast<std::size_t>(c.style)].add(pq.data(), a1);
       r.mse_hold[static_cast<std::size_t>(c.style)].add(a, a1);
     }
+    rollout(fm->action, vf[d].data(), c, r.mse_roll_prop[static_cast<std::size_t>(c.style)]);
+    rollout(fm->action_duan, vf[d].data(), c, r.mse_roll_duan[static_cast<std::size_t>(c.style)]);
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
@@ -331,6 +346,7 @@ int run(int argc, char** argv) {
   };
   const double prop_avg = avg(r.mse_prop), duan_avg = avg(r.mse_duan), quant_avg = avg(r.mse_quant);
   const double hold_avg = avg(r.mse_hold);
+  const double roll_prop_avg = avg(r.mse_roll_prop), roll_duan_avg = avg(r.mse_roll_duan);
   const double agree = r.quant_total ? static_cast<double>(r.quant_agree) / static_cast<double>(r.quant_total) : 0.0;
   const double prefix_agree =
       r.prefix_total ? static_cast<double>(r.prefix_agree) / static_cast<double>(r.prefix_total) : 0.0;
@@ -384,6 +400,19 @@ int run(int argc, char** argv) {
     std::snprintf(line, sizeof line, "\nMean over styles and (w, v, s): proposed %.5f, Duan et al. %.5f, holding the current action %.5f.\n\n"
                   "![mse](action_mse.png)\n\n", prop_avg, duan_avg, hold_avg);
     md << line;
+    md << "## Rolled out as in flight (the net's own w and v fed back, true s): MSE of w, v, s\n\n";
+    md << "| style | proposed w | v | s | Duan et al. w | v | s |\n|---|---|---|---|---|---|---|\n";
+    for (int i = 0; i < kS; ++i) {
+      const int s = kTableOrder[i];
+      const auto& mp = r.mse_roll_prop[static_cast<std::size_t>(s)];
+      const auto& mdn = r.mse_roll_duan[static_cast<std::size_t>(s)];
+      std::snprintf(line, sizeof line, "| %s | %.4f | %.4f | %.4f | %.4f | %.4f | %.4f |\n", style_name(s), mp.mw(), mp.mv(), mp.ms(),
+                    mdn.mw(), mdn.mv(), mdn.ms());
+      md << line;
+    }
+    std::snprintf(line, sizeof line, "\nMean over styles and (w, v, s): proposed %.5f, Duan et al. %.5f.\n\n", roll_prop_avg,
+                  roll_duan_avg);
+    md << line;
     md << "## Quantised (int8, kernels/qnn) versus float\n\n";
     std::snprintf(line, sizeof line,
                   "- style top-1 agreement: %.4f (%lld/%lld clips), %.4f over every snippet prefix (%lld/%lld); quantised accuracy %.3f\n"
@@ -427,11 +456,16 @@ int run(int argc, char** argv) {
       j.key("duan").begin_object().field("w", r.mse_duan[s].mw()).field("v", r.mse_duan[s].mv()).field("s", r.mse_duan[s].ms()).end_object();
       j.key("quantized").begin_object().field("w", r.mse_quant[s].mw()).field("v", r.mse_quant[s].mv()).field("s", r.mse_quant[s].ms()).end_object();
       j.key("hold").begin_object().field("w", r.mse_hold[s].mw()).field("v", r.mse_hold[s].mv()).field("s", r.mse_hold[s].ms()).end_object();
+      j.key("rollout_proposed").begin_object().field("w", r.mse_roll_prop[s].mw()).field("v", r.mse_roll_prop[s].mv());
+      j.field("s", r.mse_roll_prop[s].ms()).end_object();
+      j.key("rollout_duan").begin_object().field("w", r.mse_roll_duan[s].mw()).field("v", r.mse_roll_duan[s].mv());
+      j.field("s", r.mse_roll_duan[s].ms()).end_object();
       j.end_object();
     }
     j.end_array();
     j.field("mse_mean_proposed", prop_avg).field("mse_mean_duan", duan_avg).field("mse_mean_quantized", quant_avg);
     j.field("mse_mean_hold", hold_avg);
+    j.field("rollout_mse_mean_proposed", roll_prop_avg).field("rollout_mse_mean_duan", roll_duan_avg);
     j.key("quantized").begin_object();
     j.field("style_top1_agreement", agree).field("prefix_top1_agreement", prefix_agree);
     j.field("prefixes", r.prefix_total).field("accuracy", accuracy(r.conf_quant));

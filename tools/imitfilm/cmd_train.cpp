@@ -28,6 +28,7 @@ IMITFILM_COMMAND("train", "train the style, action and baseline networks (not in
 #include "models/trainer/calibrate.hpp"
 #include "models/trainer/trainer.hpp"
 #include "tools/common/command.hpp"
+#include "tools/imitfilm/file_bytes.hpp"
 
 namespace {
 
@@ -49,6 +50,9 @@ const cli::OptionSpec kSpecs[] = {
     {"style-switch", cli::OptionKind::kValue, "share of style sequences that start with a stretch of another style, 0-1"},
     {"action-s-weight", cli::OptionKind::kValue, "weight of the on-screen height s in the action loss, 0.1-100 (default 1)"},
     {"action-noise", cli::OptionKind::kValue, "noise on the current action in action training, share of its spread, 0-1"},
+    {"rollout-rounds", cli::OptionKind::kValue, "Data-as-Demonstrator rounds of the action networks, 0-10 (default 0: teacher forcing only, the paper's)"},
+    {"rollout-epochs", cli::OptionKind::kValue, "action epochs after each rollout round, 1-1000 (default 8)"},
+    {"actions-from", cli::OptionKind::kValue, "folder with a float.imfb trained on the same data: keep its encoders and style networks, train only the action networks"},
 };
 
 bool write_bytes(const std::string& path, const std::vector<std::uint8_t>& b, std::size_t n) {
@@ -69,7 +73,7 @@ int run(int argc, char** argv) {
     return cli::fail(cli::kExitUsage, kName, "%s (see --help)", args.error());
   }
   if (args.help()) {
-    cli::print_help(kName, "imitfilm train --data DIR --out DIR [--seed N] [--tiny] [--json]",
+    cli::print_help(kName, "--data DIR --out DIR [--seed N] [--tiny] [--actions-from DIR] [--json]",
                     "Extracts features (KLT motion field on the rendered frames, ground-truth boxes), trains the\n"
                     "two snippet autoencoders, the style network FG+BG+Att and the baselines FG-only, BG-only,\n"
                     "FG+BG, the action network with the proposed loss and with Duan et al.'s loss (Adamax, lr\n"
@@ -143,18 +147,49 @@ int run(int argc, char** argv) {
     if (!args.get_double("action-noise", noise)) return cli::fail(cli::kExitUsage, kName, "%s", args.error());
     if (!(noise >= 0.0 && noise <= 1.0)) return cli::fail(cli::kExitUsage, kName, "--action-noise must be 0-1, got %g", noise);
     cfg.action_input_noise = static_cast<float>(noise);
+    long long rounds = cfg.action_rollout_rounds, repochs = cfg.action_rollout_epochs;
+    if (!args.get_int("rollout-rounds", rounds) || !args.get_int("rollout-epochs", repochs)) {
+      return cli::fail(cli::kExitUsage, kName, "%s", args.error());
+    }
+    if (rounds < 0 || rounds > 10) return cli::fail(cli::kExitUsage, kName, "--rollout-rounds must be 0-10, got %lld", rounds);
+    if (repochs < 1 || repochs > 1000) return cli::fail(cli::kExitUsage, kName, "--rollout-epochs must be 1-1000, got %lld", repochs);
+    cfg.action_rollout_rounds = static_cast<int>(rounds);
+    cfg.action_rollout_epochs = static_cast<int>(repochs);
+  }
+  // --actions-from: the encoders and style networks of an earlier run on this dataset.
+  std::unique_ptr<models::nets::FloatModels> from;
+  if (const char* dir = args.value("actions-from"); dir != nullptr) {
+    const std::string p = (fs::path(dir) / "float.imfb").string();
+    std::vector<std::uint8_t> b;
+    if (!tools::read_file_bytes(p, b)) {
+      return cli::fail(cli::kExitUsage, kName, "--actions-from: cannot read %s (give the folder an earlier `imitfilm train` wrote)", p.c_str());
+    }
+    from = std::make_unique<models::nets::FloatModels>();
+    models::blob::BlobHeader h{};
+    const auto st = models::nets::read_float_blob(b.data(), b.size(), *from, &h);
+    if (st != models::blob::BlobStatus::kOk) {
+      return cli::fail(cli::kExitUsage, kName, "--actions-from: %s is not a float model blob (%s)", p.c_str(), models::blob::to_string(st));
+    }
+    if (h.data_digest != ds.digest) {
+      return cli::fail(cli::kExitUsage, kName,
+                       "--actions-from: %s was trained on other data (digest %016llx, this dataset %016llx): train everything, "
+                       "or give the dataset it was trained on",
+                       p.c_str(), static_cast<unsigned long long>(h.data_digest), static_cast<unsigned long long>(ds.digest));
+    }
   }
   models::trainer::TrainReport rep;
   std::unique_ptr<models::nets::FloatModels> m;
   try {
-    m = models::trainer::train_all(train, cfg, rep, [tty](const std::string& stage, int ep, int total, double loss) {
+    const models::trainer::ProgressFn progress = [tty](const std::string& stage, int ep, int total, double loss) {
       if (tty) {
         std::fprintf(stderr, "\r%-18s epoch %4d/%-4d loss %.5f", stage.c_str(), ep, total, loss);
         if (ep == total) std::fprintf(stderr, "\n");
       } else if (ep == total || ep % 20 == 0) {
         std::fprintf(stderr, "%s epoch %d/%d loss %.5f\n", stage.c_str(), ep, total, loss);
       }
-    });
+    };
+    m = from != nullptr ? models::trainer::retrain_actions(train, *from, cfg, rep, progress)
+                        : models::trainer::train_all(train, cfg, rep, progress);
   } catch (const std::exception& e) {
     return cli::fail(cli::kExitFailure, kName, "training failed: %s", e.what());
   }
@@ -190,6 +225,8 @@ int run(int argc, char** argv) {
     j.begin_object();
     j.field("data", data).field("seed", seed).field("tiny", args.has("tiny"));
     j.field("ae_epochs", cfg.ae_epochs).field("style_epochs", cfg.style_epochs).field("action_epochs", cfg.action_epochs);
+    j.field("actions_from", args.value("actions-from") != nullptr ? args.value("actions-from") : "");
+    j.field("rollout_rounds", cfg.action_rollout_rounds).field("rollout_epochs", cfg.action_rollout_epochs);
     j.field("style_crops", cfg.style_crops).field("action_noise", cfg.action_input_noise).field("style_switch", cfg.style_switch_prob).field("action_s_weight", cfg.action_s_weight);
     j.key("data_digest").value(static_cast<unsigned long long>(ds.digest));
     j.field("train_clips", static_cast<long long>(train.size())).field("train_videos_with_flips", rep.train_videos);

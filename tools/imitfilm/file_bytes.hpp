@@ -1,5 +1,5 @@
 #pragma once
-// A whole file as bytes, for the host commands that read model blobs (eval, replay).
+// A whole file as bytes, for the host commands that read model blobs (eval, replay, train).
 
 #include <cstdint>
 #include <cstdio>
