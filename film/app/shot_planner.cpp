@@ -7,6 +7,18 @@ namespace imitfilm::film::app {
 namespace {
 double clamp(double v, double lo, double hi) { return v < lo ? lo : (v > hi ? hi : v); }
 double safe(double v) { return finite(v) ? v : 0.0; }
+// The waypoint moved to `target`, or as far towards it as one step's speed limit allows (from where
+// the camera is now). A target that is not finite (a subject estimate ~1e308 away) leaves the
+// waypoint where it was.
+void move_within_step(const PlannerConfig& planner, const CameraPose& pose, Vec3 target, Waypoint& wp) {
+  const Vec3 step = target - pose.position_m;
+  const double n = norm(step);
+  if (!finite(target) || !finite(n)) return;
+  const double limit = planner.max_speed_m_s * planner.step_s;
+  if (n > limit && n > 0.0) target = pose.position_m + (limit / n) * step;
+  wp.position_m = target;
+  wp.moved = true;
+}
 // Distance keeping: the network's v says which way to move and its s how large the subject should
 // be; when moving along v alone cannot reach that distance (an orbit's sideways v around a subject
 // that walks away), the rest is closed horizontally towards or away from the subject, keeping the
@@ -19,14 +31,34 @@ void keep_distance(const PlannerConfig& planner, const CameraPose& pose, Vec3 q,
   const Vec3 r{wp.position_m.x - q.x, wp.position_m.y - q.y, 0.0};
   const double h = horizontal_norm(r);
   if (!(h > 1e-3)) return;
-  Vec3 target{q.x + r.x * (h_star / h), q.y + r.y * (h_star / h), wp.position_m.z};
-  // The whole step (from where the camera is now) stays within max speed x step time.
-  const Vec3 step = target - pose.position_m;
-  const double n = norm(step);
-  const double limit = planner.max_speed_m_s * planner.step_s;
-  if (n > limit && n > 0.0) target = pose.position_m + (limit / n) * step;
-  wp.position_m = target;
-  wp.moved = true;
+  move_within_step(planner, pose, Vec3{q.x + r.x * (h_star / h), q.y + r.y * (h_star / h), wp.position_m.z}, wp);
+}
+
+// Viewpoint keeping (shot_planner.hpp): the waypoint turned about the subject towards the bearing
+// subject heading - phi, keeping its horizontal distance and height.
+void keep_viewpoint(const PlannerConfig& planner, const CameraPose& pose, Vec3 q, const Viewpoint& vp, Waypoint& wp) {
+  if (!finite(vp.subject_heading_rad) || !finite(vp.phi_rad)) return;
+  const Vec3 r{wp.position_m.x - q.x, wp.position_m.y - q.y, 0.0};
+  const double h = horizontal_norm(r);
+  if (!(h > 0.5) || !finite(h)) return;  // over the subject: no bearing to turn
+  const double bearing = rt::det::atan2(r.y, r.x);
+  const double error = rt::det::wrap_pi(vp.subject_heading_rad - vp.phi_rad - bearing);
+  const double b = bearing + kViewpointGain * error;
+  move_within_step(planner, pose, Vec3{q.x + h * rt::det::cos(b), q.y + h * rt::det::sin(b), wp.position_m.z}, wp);
+}
+
+// Aiming (shot_planner.hpp): the step's horizontal direction of travel bent towards the subject
+// while it is ahead.
+void aim_at_subject(const PlannerConfig& planner, const CameraPose& pose, Vec3 q, Waypoint& wp) {
+  const Vec3 step{wp.position_m.x - pose.position_m.x, wp.position_m.y - pose.position_m.y, 0.0};
+  const double len = horizontal_norm(step);
+  if (!(len > 1e-3) || !finite(len)) return;  // not moving: nothing to aim
+  const Vec3 u = (1.0 / len) * step;
+  const Vec3 r{q.x - pose.position_m.x, q.y - pose.position_m.y, 0.0};
+  const double along = dot(r, u);
+  if (!(along > 0.0) || !finite(along)) return;  // passed (or no usable estimate): fly on
+  const Vec3 lateral = r - along * u;
+  move_within_step(planner, pose, wp.position_m + kAimGain * lateral, wp);
 }
 
 }  // namespace
@@ -47,7 +79,7 @@ Action sanitize_action(const float next[7]) {
 }
 
 Waypoint plan_next_waypoint(const FilmConfig& config, const PlannerConfig& planner, const CameraPose& pose, Vec3 q,
-                            const Action* action, PlanRules rules) {
+                            const Action* action, PlanRules rules, const Viewpoint* viewpoint) {
   Action act = action != nullptr ? *action : Action{};
   Waypoint wp = plan_waypoint(planner, config.intrinsics, pose, q, act);
   if (action == nullptr) {
@@ -56,6 +88,8 @@ Waypoint plan_next_waypoint(const FilmConfig& config, const PlannerConfig& plann
   }
   if (!finite(q)) return wp;
   if (action != nullptr && rules.keep_distance) keep_distance(planner, pose, q, wp);
+  if (action != nullptr && rules.keep_viewpoint && viewpoint != nullptr) keep_viewpoint(planner, pose, q, *viewpoint, wp);
+  if (action != nullptr && rules.aim_at_subject) aim_at_subject(planner, pose, q, wp);
   // Framing assist: the network's w turns the camera as the demo's camera turned; this keeps the
   // subject in the picture against the drift that an open-loop w accumulates.
   if (action != nullptr && !rules.framing_assist) return wp;
@@ -75,12 +109,24 @@ Waypoint plan_next_waypoint(const FilmConfig& config, const PlannerConfig& plann
   return wp;
 }
 
+double within_demo_framing(const StyleSegment& seg, PlanRules rules, double s) {
+  const double median = seg.framing_s;
+  if (rules.steady_distance && median > 0.0) return clamp(s, kSteadyFraming * median, median / kSteadyFraming);
+  if (seg.framing_range[1] > 0.0f) return clamp(s, 0.85 * seg.framing_range[0], seg.framing_range[1] / 0.85);
+  if (median > 0.0) return clamp(s, 0.85 * median, median / 0.85);
+  return s;
+}
+
 PlanRules plan_rules_for(Style style) {
   PlanRules r;
   if (style == Style::kFlyThrough) {
     r.framing_assist = false;
     r.keep_distance = false;
+    r.aim_at_subject = true;
   }
+  if (style == Style::kFlyBy) r.keep_distance = false;
+  if (style == Style::kFollow || style == Style::kSuperDolly) r.keep_viewpoint = true;
+  if (style == Style::kOrbiting) r.steady_distance = true;
   return r;
 }
 

@@ -16,25 +16,65 @@ namespace imitfilm::film::app {
 // labels are zero for a hovering camera), s is clamped to [0, 1].
 Action sanitize_action(const float next[7]);
 
-// What the planner adds to the ray search of DESIGN.md section 7 in one segment. Both are ours:
-// the framing assist keeps the subject in the picture against the drift of an open-loop w, and
-// distance keeping closes a distance that moving along v cannot reach (an orbit around a subject
-// that walks away). A fly-through segment turns both off (vision_tasks.cpp): its camera passes the
-// subject without rotating (DESIGN.md section 10), and the ray search alone flies it on along v,
-// past and over the subject, where distance keeping pulled it back to the near side.
+// What the planner adds to the ray search of DESIGN.md section 7 in one segment, chosen by the
+// segment's style (plan_rules_for; the table and the measurements are in film/app/README.md,
+// "Per-style rules"). All of them are ours, not the paper's, and each is a bounded correction of
+// the waypoint, never more than one step's speed limit:
+//  - framing_assist: keeps the subject in the picture against the drift of an open-loop w. Off
+//    for a fly-through, whose camera passes the subject without rotating.
+//  - keep_distance: closes a distance that moving along v cannot reach (an orbit round a subject
+//    that walks away). Off for a fly-through (it pulled the drone back to the near side) and a
+//    fly-by (it bent the straight line into an arc round the subject).
+//  - keep_viewpoint (follow, super-dolly): these styles are defined by where the camera is
+//    relative to the subject's heading (behind it, ahead of it), and the demo says which side
+//    (style file start_orient). When the subject turns, the network's v (heading frame, pointing at
+//    the subject) follows it round a pursuit curve and ends up beside it; this turns the waypoint
+//    about the subject towards the demo's viewpoint, kViewpointGain of the angle per waypoint, at
+//    the waypoint's horizontal distance and height.
+//  - aim_at_subject (fly-through): the camera does not turn, and the network's v in that fixed
+//    frame hardly steers towards where a walking subject will be (flights passed it 3-8 m to the
+//    side). While the subject is ahead, the waypoint moves sideways by kAimGain of the subject's
+//    horizontal offset from the line of travel; yaw and pitch are untouched.
+//  - steady_distance (orbiting): an orbit keeps one distance, but the network's s wandered over
+//    the demo's whole framing range and the drone followed it in and out by more than a quarter
+//    of the distance; within_demo_framing() then holds s within kSteadyFraming of the median.
 struct PlanRules {
   bool framing_assist = true;
   bool keep_distance = true;
+  bool keep_viewpoint = false;
+  bool aim_at_subject = false;
+  bool steady_distance = false;
+};
+inline constexpr double kViewpointGain = 0.25;
+inline constexpr double kAimGain = 0.3;
+inline constexpr double kSteadyFraming = 0.9;
+
+// The demo's viewpoint for keep_viewpoint. phi is as in the style file: subject heading -
+// bearing(subject -> camera); 0 is seen from the front.
+struct Viewpoint {
+  double subject_heading_rad = 0.0;
+  double phi_rad = 0.0;
 };
 
 // The next waypoint: plan_waypoint() along the action (or, before the first action, hold the
-// current position), then, once there is an action, distance keeping (rules.keep_distance), then the
+// current position), then, once there is an action, distance keeping (rules.keep_distance),
+// viewpoint keeping (rules.keep_viewpoint) and aiming (rules.aim_at_subject), then the
 // framing assist: `gain` (config.framing_gain once there is an action, 1 before) of the subject's
 // bearing and elevation error beyond the dead band is corrected; before the first action it always
 // runs, with rules.framing_assist false it does not once there is an action.
 // `subject_centre_m` is the predicted centre of the subject at the waypoint's due time.
+// `viewpoint` (with rules.keep_viewpoint, once there is an action) is null when the subject's
+// heading or the demo's viewpoint is unknown.
 Waypoint plan_next_waypoint(const FilmConfig& config, const PlannerConfig& planner, const CameraPose& pose,
-                            Vec3 subject_centre_m, const Action* action, PlanRules rules = {});
+                            Vec3 subject_centre_m, const Action* action, PlanRules rules = {},
+                            const Viewpoint* viewpoint = nullptr);
+
+// The on-screen height the planner flies for the network's s: within the range the demo's subject
+// took (style file framing_range, 10th..90th percentile, widened by 15 %), or within 15 % of its
+// median where the file has no range; with rules.steady_distance within kSteadyFraming of the
+// median. An s loop that drifts would otherwise fly off or close in. A segment without framing
+// leaves s as it is.
+double within_demo_framing(const StyleSegment& segment, PlanRules rules, double s);
 
 // The rules of a segment of this style (film/app/README.md, "Framing").
 PlanRules plan_rules_for(Style style);

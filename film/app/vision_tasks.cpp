@@ -17,8 +17,6 @@ constexpr std::uint32_t kEncoderMacs = 8 * (lstm_macs(128, 64) + lstm_macs(6, 32
 constexpr std::uint32_t kStyleStepMacs = lstm_macs(32, 32) + lstm_macs(64, 64) + 2 * (32 + 64);
 constexpr std::uint32_t kActionMacs = 192 * 128 + 128 * 64 + 71 * 64 + 64 * 7;
 constexpr std::uint32_t kCameraMotionMacs = 2 * 864;
-double clamp_s(double v, double lo, double hi) { return v < lo ? lo : (v > hi ? hi : v); }
-
 
 // Softmax of 5 logits, deterministic (rt::det::exp).
 void softmax5(const float* logits, float* p) {
@@ -205,16 +203,11 @@ void ActionNetworkTask::run(rt::TaskContext& ctx) {
   // A network output is an input like any other: sanitised before use (the planner clamps again,
   // and the supervisor limits whatever comes of it).
   Action act = sanitize_action(next);
-  // The demo's framing bounds the distance the network may ask for (an s loop that drifts would
-  // otherwise fly off or close in): the on-screen height stays within the range the demo's subject
-  // took (10th..90th percentile, widened by 15 %), or within 15 % of its median where the style
-  // file has no range.
+  // The demo's framing bounds the distance the network may ask for (shot_planner.hpp,
+  // within_demo_framing).
   const StyleSegment& seg = a.style_.segments[a.vision_.segment];
-  if (seg.framing_range[1] > 0.0f) {
-    act.s = clamp_s(act.s, 0.85 * seg.framing_range[0], seg.framing_range[1] / 0.85);
-  } else if (seg.framing_s > 0.0f) {
-    act.s = clamp_s(act.s, 0.85 * seg.framing_s, seg.framing_s / 0.85);
-  }
+  const PlanRules rules = seg.style < kNumStyles ? plan_rules_for(static_cast<Style>(seg.style)) : PlanRules{};
+  act.s = within_demo_framing(seg, rules, act.s);
   a.action_ = act;
   a.have_action_ = true;
   ++a.stats_.actions;
@@ -283,11 +276,19 @@ void CameraMotionTask::run(rt::TaskContext& ctx) {
     const double ahead_s = a.planner_.step_s;
     Vec3 q = a.subject_filter_.predict(ahead_s);
     q.z += a.config_.subject_height_m / 2.0;
-    // Per segment: a fly-through flies the ray search alone (shot_planner.hpp, PlanRules).
-    const std::uint8_t style = a.style_.segments[a.vision_.segment < kMaxSegments ? a.vision_.segment : 0].style;
-    const PlanRules rules = style < kNumStyles ? plan_rules_for(static_cast<Style>(style)) : PlanRules{};
-    const Waypoint wp =
-        plan_next_waypoint(a.config_, a.planner_, pose, q, a.have_action_ ? &a.action_ : nullptr, rules);
+    // The segment's style picks the planner's rules (shot_planner.hpp, PlanRules, plan_rules_for).
+    const StyleSegment& seg = a.style_.segments[a.vision_.segment < kMaxSegments ? a.vision_.segment : 0];
+    const PlanRules rules = seg.style < kNumStyles ? plan_rules_for(static_cast<Style>(seg.style)) : PlanRules{};
+    // The demo's viewpoint on the subject (style file start_orient), where it and the subject's
+    // heading are known.
+    Viewpoint viewpoint{};
+    const bool have_viewpoint = a.orientation_.have_heading() && (seg.start_orient[0] != 0.0f || seg.start_orient[1] != 0.0f);
+    if (have_viewpoint) {
+      viewpoint.subject_heading_rad = a.orientation_.heading_rad();
+      viewpoint.phi_rad = rt::det::atan2(seg.start_orient[0], seg.start_orient[1]);
+    }
+    const Waypoint wp = plan_next_waypoint(a.config_, a.planner_, pose, q, a.have_action_ ? &a.action_ : nullptr, rules,
+                                           have_viewpoint ? &viewpoint : nullptr);
     o.waypoint = wp;
     o.have_waypoint = true;
     o.action = a.have_action_ ? a.action_ : Action{};

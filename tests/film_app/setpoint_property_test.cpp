@@ -116,10 +116,13 @@ TEST(SetpointProperty, FAPP021_WaypointIsFiniteForAnyActionAndSubjectCentre) {
     const Vec3 q{g.wild(pose.position_m.x + g.uni(-40, 40)), g.wild(pose.position_m.y + g.uni(-40, 40)),
                  g.wild(g.uni(0.0, 2.0))};
     const bool with_action = g.chance(0.9);
-    PlanRules rules;  // both off: a fly-through segment (FAPP-036)
+    PlanRules rules;  // every combination of the per-style rules (FAPP-036..039)
     rules.framing_assist = g.chance(0.7);
     rules.keep_distance = g.chance(0.7);
-    const Waypoint wp = plan_next_waypoint(config, planner, pose, q, with_action ? &act : nullptr, rules);
+    rules.keep_viewpoint = g.chance(0.5);
+    const Viewpoint vp{g.wild(g.uni(-10, 10)), g.wild(g.uni(-kPi, kPi))};
+    const Waypoint wp =
+        plan_next_waypoint(config, planner, pose, q, with_action ? &act : nullptr, rules, g.chance(0.8) ? &vp : nullptr);
     ASSERT_TRUE(finite(wp.position_m) && fin(wp.yaw_rad) && fin(wp.gimbal_pitch_rad)) << "case " << i;
     ASSERT_LE(std::fabs(wp.yaw_rad), kPi + 1e-12) << "case " << i;
     ASSERT_GE(wp.gimbal_pitch_rad, planner.min_gimbal_pitch_rad) << "case " << i;
@@ -186,11 +189,74 @@ TEST(SetpointProperty, FAPP037_FlyThroughSegmentsFlyOnAlongTheRayWithoutDistance
   EXPECT_DOUBLE_EQ(flown.position_m.x, planner.max_speed_m_s * planner.step_s);  // the whole step, along v
   EXPECT_DOUBLE_EQ(flown.position_m.y, 0.0);
   EXPECT_DOUBLE_EQ(flown.position_m.z, 5.0);
-  for (Style other : {Style::kFlyBy, Style::kFollow, Style::kOrbiting, Style::kSuperDolly}) {
+  for (Style other : {Style::kFollow, Style::kOrbiting, Style::kSuperDolly}) {
     const PlanRules rules = plan_rules_for(other);
     EXPECT_TRUE(rules.keep_distance && rules.framing_assist) << to_string(other);
     const Waypoint kept = plan_next_waypoint(config, planner, pose, q, &act, rules);
     EXPECT_LT(kept.position_m.x, flown.position_m.x - 1.0) << to_string(other);
+  }
+}
+
+// A fly-by is a straight line past the subject: no distance keeping (it bent the line into an arc
+// round the subject), the ray search alone, but framed like every style that turns to the subject.
+TEST(SetpointProperty, FAPP038_FlyBySegmentsFlyTheRayWithoutDistanceKeepingButFramed) {
+  PlannerConfig planner{};
+  planner.step_s = 0.25;
+  static FilmConfig config;
+  config = FilmConfig{};
+  const CameraPose pose{Vec3{0.0, 0.0, 5.0}, 0.0, -0.2};
+  const Vec3 q{10.0, 6.0, 1.0};  // ahead and to the left, outside the dead band
+  const float raw[7] = {0.0f, 0.0f, 0.0f, 1.0f, 0.0f, 0.0f, 0.03f};  // forward, a distance the ray never reaches
+  const Action act = sanitize_action(raw);
+  const PlanRules fly_by = plan_rules_for(Style::kFlyBy);
+  EXPECT_FALSE(fly_by.keep_distance);
+  EXPECT_TRUE(fly_by.framing_assist);
+  EXPECT_FALSE(fly_by.keep_viewpoint);
+  const Waypoint wp = plan_next_waypoint(config, planner, pose, q, &act, fly_by);
+  EXPECT_DOUBLE_EQ(wp.position_m.y, 0.0);  // on the ray along v: the line stays straight
+  EXPECT_DOUBLE_EQ(wp.position_m.z, 5.0);
+  EXPECT_GT(wp.position_m.x, 0.0);
+  EXPECT_GT(wp.yaw_rad, 0.0);  // turned towards the subject on the left
+  PlanRules with_distance = fly_by;
+  with_distance.keep_distance = true;
+  const Waypoint bent = plan_next_waypoint(config, planner, pose, q, &act, with_distance);
+  EXPECT_GT(std::fabs(bent.position_m.y), 0.1);  // what the rule removed: the step off the line
+}
+
+// Follow and super-dolly keep the demo's viewpoint on the subject: the waypoint turns about the
+// subject towards bearing = heading - phi, at its distance; the other styles and a missing
+// viewpoint leave it where the ray search put it.
+TEST(SetpointProperty, FAPP039_FollowAndSuperDollyTurnTowardsTheDemosViewpoint) {
+  PlannerConfig planner{};
+  planner.step_s = 0.5;
+  static FilmConfig config;
+  config = FilmConfig{};
+  const CameraPose pose{Vec3{0.0, -8.0, 4.0}, kPi / 2, -0.2};  // south of the subject, looking north
+  const Vec3 q{0.0, 0.0, 0.9};
+  const float raw[7] = {0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f};  // no motion of its own
+  const Action act = sanitize_action(raw);
+  // The subject walks east; a follow demo sees it from behind (phi = pi: camera to the west).
+  const Viewpoint behind{0.0, kPi};
+  for (Style style : {Style::kFollow, Style::kSuperDolly}) {
+    PlanRules rules = plan_rules_for(style);
+    EXPECT_TRUE(rules.keep_viewpoint) << to_string(style);
+    rules.keep_distance = false;  // the viewpoint rule alone
+    const Waypoint wp = plan_next_waypoint(config, planner, pose, q, &act, rules, &behind);
+    const double before = std::atan2(pose.position_m.y - q.y, pose.position_m.x - q.x);  // -pi/2
+    const double after = std::atan2(wp.position_m.y - q.y, wp.position_m.x - q.x);
+    EXPECT_LT(after, before - 0.1) << to_string(style);  // turned towards the west (-pi), clockwise seen from above
+    EXPECT_NEAR(std::hypot(wp.position_m.x - q.x, wp.position_m.y - q.y), 8.0, 1e-9) << to_string(style);
+    EXPECT_DOUBLE_EQ(wp.position_m.z, 4.0);
+    EXPECT_LE(norm(wp.position_m - pose.position_m), planner.max_speed_m_s * planner.step_s + 1e-9);
+    const Waypoint none = plan_next_waypoint(config, planner, pose, q, &act, rules, nullptr);
+    EXPECT_DOUBLE_EQ(none.position_m.x, pose.position_m.x) << to_string(style);
+  }
+  for (Style style : {Style::kFlyBy, Style::kFlyThrough, Style::kOrbiting}) {
+    PlanRules rules = plan_rules_for(style);
+    EXPECT_FALSE(rules.keep_viewpoint) << to_string(style);
+    rules.keep_distance = false;
+    const Waypoint wp = plan_next_waypoint(config, planner, pose, q, &act, rules, &behind);
+    EXPECT_DOUBLE_EQ(wp.position_m.x, pose.position_m.x) << to_string(style);
   }
 }
 
@@ -317,6 +383,64 @@ TEST(SetpointProperty, FAPP022_RandomNanAndInfiniteNetworkOutputsNeverLeaveTheRu
   EXPECT_GT(nonfinite_wanted, 0u);
   for (std::uint64_t c : states) EXPECT_GT(c, 0u);
   EXPECT_GT(limited, 0u);
+}
+
+// A fly-through aims its line of travel at the subject while the subject is ahead (sideways, the
+// camera's yaw and pitch stay the network's), and flies on once it has passed.
+TEST(SetpointProperty, FAPP040_FlyThroughAimsAtTheSubjectWhileItIsAhead) {
+  PlannerConfig planner{};
+  planner.step_s = 0.25;
+  static FilmConfig config;
+  config = FilmConfig{};
+  const CameraPose pose{Vec3{0.0, 0.0, 5.0}, 0.0, -0.2};
+  const float raw[7] = {0.0f, 0.0f, 0.0f, 1.0f, 0.0f, 0.0f, 0.03f};  // straight ahead
+  const Action act = sanitize_action(raw);
+  const PlanRules rules = plan_rules_for(Style::kFlyThrough);
+  EXPECT_TRUE(rules.aim_at_subject);
+  PlanRules unaimed = rules;
+  unaimed.aim_at_subject = false;
+  const Vec3 ahead_left{10.0, 3.0, 0.9};
+  const Waypoint line = plan_next_waypoint(config, planner, pose, ahead_left, &act, unaimed);
+  const Waypoint aimed = plan_next_waypoint(config, planner, pose, ahead_left, &act, rules);
+  EXPECT_DOUBLE_EQ(line.position_m.y, 0.0);
+  EXPECT_GT(aimed.position_m.y, 0.1);  // towards the subject's side
+  EXPECT_LE(norm(aimed.position_m - pose.position_m), planner.max_speed_m_s * planner.step_s + 1e-9);
+  EXPECT_DOUBLE_EQ(aimed.yaw_rad, line.yaw_rad);
+  EXPECT_DOUBLE_EQ(aimed.gimbal_pitch_rad, line.gimbal_pitch_rad);
+  EXPECT_DOUBLE_EQ(aimed.position_m.z, line.position_m.z);
+  const Vec3 behind_left{-10.0, 3.0, 0.9};
+  const Waypoint passed = plan_next_waypoint(config, planner, pose, behind_left, &act, rules);
+  const Waypoint passed_line = plan_next_waypoint(config, planner, pose, behind_left, &act, unaimed);
+  EXPECT_DOUBLE_EQ(passed.position_m.y, passed_line.position_m.y);
+  for (Style other : {Style::kFlyBy, Style::kFollow, Style::kOrbiting, Style::kSuperDolly}) {
+    EXPECT_FALSE(plan_rules_for(other).aim_at_subject) << to_string(other);
+  }
+}
+
+// The planner's s stays within the demo's framing; an orbit's within kSteadyFraming of the median.
+TEST(SetpointProperty, FAPP041_OnScreenHeightStaysWithinTheDemosFramingAndAnOrbitsNearItsMedian) {
+  StyleSegment seg{};
+  seg.framing_s = 0.20f;
+  seg.framing_range[0] = 0.10f;
+  seg.framing_range[1] = 0.30f;
+  const PlanRules follow = plan_rules_for(Style::kFollow);
+  const PlanRules orbit = plan_rules_for(Style::kOrbiting);
+  EXPECT_TRUE(orbit.steady_distance);
+  EXPECT_FALSE(follow.steady_distance);
+  EXPECT_DOUBLE_EQ(within_demo_framing(seg, follow, 0.05), 0.85 * 0.10f);
+  EXPECT_DOUBLE_EQ(within_demo_framing(seg, follow, 0.5), 0.30f / 0.85);
+  EXPECT_DOUBLE_EQ(within_demo_framing(seg, follow, 0.12), 0.12);
+  EXPECT_DOUBLE_EQ(within_demo_framing(seg, orbit, 0.12), kSteadyFraming * 0.20f);
+  EXPECT_DOUBLE_EQ(within_demo_framing(seg, orbit, 0.30), 0.20f / kSteadyFraming);
+  EXPECT_DOUBLE_EQ(within_demo_framing(seg, orbit, 0.21), 0.21);
+  StyleSegment no_range = seg;
+  no_range.framing_range[0] = no_range.framing_range[1] = 0.0f;
+  EXPECT_DOUBLE_EQ(within_demo_framing(no_range, follow, 0.05), 0.85 * 0.20f);
+  StyleSegment unknown{};
+  EXPECT_DOUBLE_EQ(within_demo_framing(unknown, orbit, 0.05), 0.05);
+  for (Style other : {Style::kFlyBy, Style::kFlyThrough, Style::kFollow, Style::kSuperDolly}) {
+    EXPECT_FALSE(plan_rules_for(other).steady_distance) << to_string(other);
+  }
 }
 
 }  // namespace
