@@ -3,9 +3,21 @@
 
 #if !defined(IMITFILM_HAVE_TRAINER)
 // This build has no libtorch trainer (IMITFILM_TRAINER=OFF or libtorch missing): the command says so.
+#include <cstring>
+
 #include "tools/common/command.hpp"
 namespace {
-int run(int, char**) {
+int run(int argc, char** argv) {
+  // --help still answers (DESIGN.md section 11: every command takes it), and says what is missing.
+  for (int i = 1; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--help") == 0) {
+      imitfilm::cli::print_help("imitfilm train", "--data DIR --out DIR [--seed N] [--tiny] [--actions-from DIR] [--json]",
+                                "Trains the models (models/trainer/README.md). This build has no trainer: install\n"
+                                "libtorch-dev and configure with -DIMITFILM_TRAINER=ON.",
+                                nullptr, 0);
+      return imitfilm::cli::kExitOk;
+    }
+  }
   return imitfilm::cli::fail(imitfilm::cli::kExitUsage, "imitfilm train",
                              "this build has no trainer: install libtorch-dev and configure with -DIMITFILM_TRAINER=ON");
 }
