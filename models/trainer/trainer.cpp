@@ -521,7 +521,7 @@ ActionTuples build_action_tuples(const nets::FloatModels& m, const std::vector<V
 
 // Epochs of the action loss on the tuples d, continuing from the net's and the optimiser's state.
 // `epoch0` and `total` only number the progress reports.
-void fit_action(ActionNet& net, Adamax& opt, ActionTuples& d, bool style_term, int epochs, const TrainConfig& cfg,
+void fit_action(ActionNet& net, Adamax& opt, const ActionTuples& d, bool style_term, int epochs, const TrainConfig& cfg,
                 std::mt19937_64& rng, const std::string& stage, const ProgressFn& progress, int epoch0, int total,
                 double& final_loss) {
   const Tensor x = torch::cat({to_tensor(d.v, d.n, kStyleFeature), to_tensor(d.fg, d.n, kFgEmbedding),

@@ -1,6 +1,9 @@
 // imitfilm train: trains every model of DESIGN.md section 5 (and the paper's baselines) on a
 // simulated dataset, quantises the shipped ones, writes the model blobs. See models/trainer/README.md.
 
+// The usage line, the same with or without the trainer in the build.
+constexpr const char* kTrainUsage = "--data DIR --out DIR [--seed N] [--tiny] [--actions-from DIR] [--json]";
+
 #if !defined(IMITFILM_HAVE_TRAINER)
 // This build has no libtorch trainer (IMITFILM_TRAINER=OFF or libtorch missing): the command says so.
 #include <cstring>
@@ -11,7 +14,7 @@ int run(int argc, char** argv) {
   // --help still answers (DESIGN.md section 11: every command takes it), and says what is missing.
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--help") == 0) {
-      imitfilm::cli::print_help("imitfilm train", "--data DIR --out DIR [--seed N] [--tiny] [--actions-from DIR] [--json]",
+      imitfilm::cli::print_help("imitfilm train", kTrainUsage,
                                 "Trains the models (models/trainer/README.md). This build has no trainer: install\n"
                                 "libtorch-dev and configure with -DIMITFILM_TRAINER=ON.",
                                 nullptr, 0);
@@ -85,7 +88,7 @@ int run(int argc, char** argv) {
     return cli::fail(cli::kExitUsage, kName, "%s (see --help)", args.error());
   }
   if (args.help()) {
-    cli::print_help(kName, "--data DIR --out DIR [--seed N] [--tiny] [--actions-from DIR] [--json]",
+    cli::print_help(kName, kTrainUsage,
                     "Extracts features (KLT motion field on the rendered frames, ground-truth boxes), trains the\n"
                     "two snippet autoencoders, the style network FG+BG+Att and the baselines FG-only, BG-only,\n"
                     "FG+BG, the action network with the proposed loss and with Duan et al.'s loss (Adamax, lr\n"
