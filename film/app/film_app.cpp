@@ -78,6 +78,7 @@ CameraPose FilmApp::camera_pose(const DroneEstimate& e) const {
 void FilmApp::start_segment(std::size_t segment) {
   if (segment >= style_.n_segments) return;
   vision_.segment = static_cast<std::uint8_t>(segment);
+  held_line_ = {};
   live_count_ = 0;
   const StyleSegment& s = style_.segments[segment];
   if (s.has_initial_action) {
@@ -143,6 +144,7 @@ void FilmApp::reset_state() {
   vision_ = {};
   action_ = {};
   have_action_ = false;
+  held_line_ = {};
   last_gimbal_pitch_rad_ = 0.0;
   flight_start_ns_ = -1;
   health_link_ = {};

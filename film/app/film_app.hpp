@@ -13,6 +13,7 @@
 
 #include "film/app/film_config.hpp"
 #include "film/app/film_data.hpp"
+#include "film/app/shot_planner.hpp"
 #include "film/features/features.hpp"
 #include "film/motion/subject_filter.hpp"
 #include "film/motion/tracking_controller.hpp"
@@ -356,6 +357,7 @@ class FilmApp final : public rt::App {
   VisionOutput vision_{};
   Action action_{};
   bool have_action_ = false;
+  HeldLine held_line_{};  // the segment's fly-by line (PlanRules::hold_line), unset at each segment start
   double last_gimbal_pitch_rad_ = 0.0;
   rt::TimeNs flight_start_ns_ = -1;   // the first frame with the subject: the shot's clock starts
   // health group

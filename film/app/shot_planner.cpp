@@ -7,6 +7,8 @@ namespace imitfilm::film::app {
 namespace {
 double clamp(double v, double lo, double hi) { return v < lo ? lo : (v > hi ? hi : v); }
 double safe(double v) { return finite(v) ? v : 0.0; }
+// A step shorter than this (a hovering start) says nothing about the line's direction.
+constexpr double kMinLineStep_m = 0.05;
 // The waypoint moved to `target`, or as far towards it as one step's speed limit allows (from where
 // the camera is now). A target that is not finite (a subject estimate ~1e308 away) leaves the
 // waypoint where it was.
@@ -61,6 +63,25 @@ void aim_at_subject(const PlannerConfig& planner, const CameraPose& pose, Vec3 q
   move_within_step(planner, pose, wp.position_m + kAimGain * lateral, wp);
 }
 
+// The held line (shot_planner.hpp, hold_line): fixed at the first step that moves horizontally,
+// then each step keeps only its forward part along it (never backwards), at the waypoint's height.
+void hold_line(const CameraPose& pose, HeldLine& line, Waypoint& wp) {
+  const Vec3 step{wp.position_m.x - pose.position_m.x, wp.position_m.y - pose.position_m.y, 0.0};
+  const double len = horizontal_norm(step);
+  if (!finite(len)) return;
+  if (!line.set) {
+    if (!(len > kMinLineStep_m)) return;
+    line.direction = (1.0 / len) * step;
+    line.set = true;
+    return;
+  }
+  const double along = dot(step, line.direction);
+  const double forward = finite(along) && along > 0.0 ? along : 0.0;
+  wp.position_m.x = pose.position_m.x + forward * line.direction.x;
+  wp.position_m.y = pose.position_m.y + forward * line.direction.y;
+  wp.moved = forward > 0.0 || wp.position_m.z != pose.position_m.z;
+}
+
 }  // namespace
 
 Action sanitize_action(const float next[7]) {
@@ -79,14 +100,20 @@ Action sanitize_action(const float next[7]) {
 }
 
 Waypoint plan_next_waypoint(const FilmConfig& config, const PlannerConfig& planner, const CameraPose& pose, Vec3 q,
-                            const Action* action, PlanRules rules, const Viewpoint* viewpoint) {
+                            const Action* action, PlanRules rules, const Viewpoint* viewpoint, HeldLine* line,
+                            bool subject_seen) {
+  // Not seen: hold and look where the subject should be (rules.reacquire), as before the first action.
+  if (!subject_seen && rules.reacquire) action = nullptr;
+  PlannerConfig paced = planner;
+  if (rules.pace_m_s > 0.0 && rules.pace_m_s < paced.max_speed_m_s) paced.max_speed_m_s = rules.pace_m_s;
   Action act = action != nullptr ? *action : Action{};
-  Waypoint wp = plan_waypoint(planner, config.intrinsics, pose, q, act);
+  Waypoint wp = plan_waypoint(paced, config.intrinsics, pose, q, act);
   if (action == nullptr) {
     wp.position_m = pose.position_m;  // no target distance yet: stay where the operator put us
     wp.moved = false;
   }
   if (!finite(q)) return wp;
+  if (action != nullptr && rules.hold_line && line != nullptr) hold_line(pose, *line, wp);
   if (action != nullptr && rules.keep_distance) keep_distance(planner, pose, q, wp);
   if (action != nullptr && rules.keep_viewpoint && viewpoint != nullptr) keep_viewpoint(planner, pose, q, *viewpoint, wp);
   if (action != nullptr && rules.aim_at_subject) aim_at_subject(planner, pose, q, wp);
@@ -124,7 +151,12 @@ PlanRules plan_rules_for(Style style) {
     r.keep_distance = false;
     r.aim_at_subject = true;
   }
-  if (style == Style::kFlyBy) r.keep_distance = false;
+  if (style == Style::kFlyThrough) r.reacquire = false;
+  if (style == Style::kFlyBy) {
+    r.keep_distance = false;
+    r.hold_line = true;
+    r.pace_m_s = kFlyByPace;
+  }
   if (style == Style::kFollow || style == Style::kSuperDolly) r.keep_viewpoint = true;
   if (style == Style::kOrbiting) r.steady_distance = true;
   return r;

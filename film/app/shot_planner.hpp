@@ -38,16 +38,42 @@ Action sanitize_action(const float next[7]);
 //  - steady_distance (orbiting): an orbit keeps one distance, but the network's s wandered over
 //    the demo's whole framing range and the drone followed it in and out by more than a quarter
 //    of the distance; within_demo_framing() then holds s within kSteadyFraming of the median.
+//  - hold_line (fly-by): a fly-by is a straight line, but the network's v is in the heading frame,
+//    and the heading turns with the camera that follows the subject, so the path bent into a
+//    pursuit curve round it. The line's horizontal direction is fixed at the segment's first
+//    moving waypoint (HeldLine), and every later step keeps only its part along that line.
+//  - pace_m_s (fly-by, kFlyByPace): on a line that passes the subject the ray search never meets
+//    the wanted distance, so it went to the ray's closest approach at the speed limit (7.2-7.6 m/s
+//    flown, demos 1.7-5.7 m/s) and passed so fast and close that the camera lost the subject. The
+//    step is limited to this speed; 0 leaves the planner's limit.
+//  - reacquire (every style but fly-through): while the subject is not seen, the waypoint holds
+//    the position and turns the camera to the predicted subject, as before the first action; the
+//    safety supervisor's hover lets that turn through (film/safety). Without it, a camera that lost
+//    a subject at a fast pass hovered looking away until the shot ended. A fly-through's camera
+//    does not turn, and its subject is behind it after the pass by design.
 struct PlanRules {
   bool framing_assist = true;
   bool keep_distance = true;
   bool keep_viewpoint = false;
   bool aim_at_subject = false;
   bool steady_distance = false;
+  bool hold_line = false;
+  bool reacquire = true;
+  double pace_m_s = 0.0;
 };
 inline constexpr double kViewpointGain = 0.25;
 inline constexpr double kAimGain = 0.3;
 inline constexpr double kSteadyFraming = 0.9;
+// The median speed of the fly-by demos the flights were tuned on (1.7-5.7 m/s); 3 and 5 m/s
+// flew worse (film/app/README.md, "Per-style rules").
+inline constexpr double kFlyByPace = 4.0;
+
+// The line a fly-by holds (PlanRules::hold_line), kept by the caller for one segment: unset at the
+// segment's start, set by plan_next_waypoint() at the first waypoint that moves horizontally.
+struct HeldLine {
+  bool set = false;
+  Vec3 direction{};  // horizontal unit vector
+};
 
 // The demo's viewpoint for keep_viewpoint. phi is as in the style file: subject heading -
 // bearing(subject -> camera); 0 is seen from the front.
@@ -57,17 +83,19 @@ struct Viewpoint {
 };
 
 // The next waypoint: plan_waypoint() along the action (or, before the first action, hold the
-// current position), then, once there is an action, distance keeping (rules.keep_distance),
-// viewpoint keeping (rules.keep_viewpoint) and aiming (rules.aim_at_subject), then the
-// framing assist: `gain` (config.framing_gain once there is an action, 1 before) of the subject's
-// bearing and elevation error beyond the dead band is corrected; before the first action it always
-// runs, with rules.framing_assist false it does not once there is an action.
+// current position), within rules.pace_m_s, then, once there is an action, the held line
+// (rules.hold_line, with `line`), distance keeping (rules.keep_distance), viewpoint keeping
+// (rules.keep_viewpoint) and aiming (rules.aim_at_subject), then the framing assist: `gain`
+// (config.framing_gain once there is an action, 1 before) of the subject's bearing and elevation
+// error beyond the dead band is corrected; before the first action it always runs, with
+// rules.framing_assist false it does not once there is an action. A subject that is not seen
+// this frame (`subject_seen` false) with rules.reacquire is planned for as before the first action.
 // `subject_centre_m` is the predicted centre of the subject at the waypoint's due time.
 // `viewpoint` (with rules.keep_viewpoint, once there is an action) is null when the subject's
-// heading or the demo's viewpoint is unknown.
+// heading or the demo's viewpoint is unknown; `line` null means no line is held.
 Waypoint plan_next_waypoint(const FilmConfig& config, const PlannerConfig& planner, const CameraPose& pose,
                             Vec3 subject_centre_m, const Action* action, PlanRules rules = {},
-                            const Viewpoint* viewpoint = nullptr);
+                            const Viewpoint* viewpoint = nullptr, HeldLine* line = nullptr, bool subject_seen = true);
 
 // The on-screen height the planner flies for the network's s: within the range the demo's subject
 // took (style file framing_range, 10th..90th percentile, widened by 15 %), or within 15 % of its

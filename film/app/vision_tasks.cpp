@@ -288,7 +288,7 @@ void CameraMotionTask::run(rt::TaskContext& ctx) {
       viewpoint.phi_rad = rt::det::atan2(seg.start_orient[0], seg.start_orient[1]);
     }
     const Waypoint wp = plan_next_waypoint(a.config_, a.planner_, pose, q, a.have_action_ ? &a.action_ : nullptr, rules,
-                                           have_viewpoint ? &viewpoint : nullptr);
+                                           have_viewpoint ? &viewpoint : nullptr, &a.held_line_, visible);
     o.waypoint = wp;
     o.have_waypoint = true;
     o.action = a.have_action_ ? a.action_ : Action{};

@@ -101,13 +101,19 @@ SafeCommand SafetySupervisor::step(const SafetyInputs& in, const Setpoint& wante
   out.state = state_;
 
   // 2. The setpoint: the wanted one only while filming; otherwise hover. Either way it goes through
-  // the same limits, so a hover below the minimum altitude still climbs.
+  // the same limits, so a hover below the minimum altitude still climbs. A hover for a lost subject
+  // keeps the wanted turn of the camera (DESIGN.md section 7 says "hover": the drone holds its
+  // place; turning in place to look for the subject moves it nowhere).
   if (state_ == SafetyState::kSilent) {
     out.send = false;
     out.setpoint = Setpoint{};
     return out;
   }
-  const Setpoint base = state_ == SafetyState::kActive ? wanted : Setpoint{};
+  Setpoint base = state_ == SafetyState::kActive ? wanted : Setpoint{};
+  if (state_ == SafetyState::kHover) {
+    base.yaw_rate_rad_s = wanted.yaw_rate_rad_s;
+    base.gimbal_pitch_rate_rad_s = wanted.gimbal_pitch_rate_rad_s;
+  }
   out.setpoint = limit(in, base, out.limited);
   return out;
 }

@@ -6,7 +6,9 @@
 //
 // States:
 //   kActive   filming: the commanded setpoint, limited
-//   kHover    subject lost for 1 s: zero velocity, zero yaw rate; back to kActive when seen again
+//   kHover    subject lost for 1 s: zero velocity; the wanted yaw and gimbal rates pass (limited),
+//             so the camera can turn to where the subject should be and find it again (the
+//             planner's reacquire rule, film/app/shot_planner.hpp); back to kActive when seen again
 //   kSilent   telemetry silent for 200 ms: nothing is commanded (send = false)
 //   kHold     telemetry came back after silence: hover until the operator resumes
 //   kEnded    the shot is over (subject lost 5 s, authority lost, RC out of F mode, battery low,

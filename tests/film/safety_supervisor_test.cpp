@@ -73,7 +73,9 @@ TEST(SafetySupervisor, SAF002_EveryFaultReachesItsState) {
     } else {
       EXPECT_TRUE(c.send) << f.name;
       EXPECT_DOUBLE_EQ(c.setpoint.vx_m_s, 0.0) << f.name << ": a fault state hovers";
-      EXPECT_DOUBLE_EQ(c.setpoint.yaw_rate_rad_s, 0.0) << f.name;
+      EXPECT_DOUBLE_EQ(c.setpoint.vz_m_s, 0.0) << f.name;
+      // A hover for a lost subject still turns the camera to look for it; nothing else turns.
+      EXPECT_DOUBLE_EQ(c.setpoint.yaw_rate_rad_s, f.expected == SafetyState::kHover ? 0.5 : 0.0) << f.name;
     }
   }
 }
@@ -95,6 +97,35 @@ TEST(SafetySupervisor, SAF004_HoverReturnsToActiveWhenTheSubjectIsSeenAgain) {
   const SafeCommand c = s.step(in, Setpoint{1, 0, 0, 0, 0});
   EXPECT_EQ(c.state, SafetyState::kActive);
   EXPECT_EQ(c.reason, SafetyReason::kSubjectFound);
+}
+
+// A lost subject's hover holds the place but lets the search turn through, inside the limits.
+TEST(SafetySupervisor, SAF008_HoverForALostSubjectTurnsInPlace) {
+  SafetySupervisor s(SafetyLimits{});
+  SafetyInputs in = nominal(10000 * kMs);
+  in.subject_visible = false;
+  in.subject_last_seen_ns = 8800 * kMs;
+  const SafeCommand c = s.step(in, Setpoint{5.0, -4.0, 2.0, 0.7, -0.2});
+  ASSERT_EQ(c.state, SafetyState::kHover);
+  EXPECT_DOUBLE_EQ(c.setpoint.vx_m_s, 0.0);
+  EXPECT_DOUBLE_EQ(c.setpoint.vy_m_s, 0.0);
+  EXPECT_DOUBLE_EQ(c.setpoint.vz_m_s, 0.0);
+  EXPECT_DOUBLE_EQ(c.setpoint.yaw_rate_rad_s, 0.7);
+  EXPECT_DOUBLE_EQ(c.setpoint.gimbal_pitch_rate_rad_s, -0.2);
+  // The yaw limit holds while searching, and a non-finite turn is no turn.
+  in.now_ns += 20 * kMs;
+  EXPECT_DOUBLE_EQ(s.step(in, Setpoint{0, 0, 0, 10.0, 0}).setpoint.yaw_rate_rad_s, SafetyLimits{}.max_yaw_rate_rad_s);
+  in.now_ns += 20 * kMs;
+  EXPECT_DOUBLE_EQ(s.step(in, Setpoint{0, 0, 0, NAN, 0}).setpoint.yaw_rate_rad_s, 0.0);
+  // Telemetry back after silence (kHold) does not turn.
+  SafetySupervisor t(SafetyLimits{});
+  SafetyInputs silent = nominal(10000 * kMs);
+  silent.last_telemetry_ns = 9700 * kMs;
+  t.step(silent, Setpoint{});
+  const SafeCommand hold = t.step(nominal(10100 * kMs), Setpoint{0, 0, 0, 0.7, -0.2});
+  ASSERT_EQ(hold.state, SafetyState::kHold);
+  EXPECT_DOUBLE_EQ(hold.setpoint.yaw_rate_rad_s, 0.0);
+  EXPECT_DOUBLE_EQ(hold.setpoint.gimbal_pitch_rate_rad_s, 0.0);
 }
 
 TEST(SafetySupervisor, SAF005_TelemetryBackAfterSilenceHoldsUntilResume) {

@@ -120,19 +120,30 @@ TEST(SetpointProperty, FAPP021_WaypointIsFiniteForAnyActionAndSubjectCentre) {
     rules.framing_assist = g.chance(0.7);
     rules.keep_distance = g.chance(0.7);
     rules.keep_viewpoint = g.chance(0.5);
+    rules.aim_at_subject = g.chance(0.3);
+    rules.hold_line = g.chance(0.5);
+    rules.reacquire = g.chance(0.7);
+    rules.pace_m_s = g.chance(0.5) ? g.wild(g.uni(-2.0, 12.0)) : 0.0;
+    const bool seen = g.chance(0.8);
     const Viewpoint vp{g.wild(g.uni(-10, 10)), g.wild(g.uni(-kPi, kPi))};
-    const Waypoint wp =
-        plan_next_waypoint(config, planner, pose, q, with_action ? &act : nullptr, rules, g.chance(0.8) ? &vp : nullptr);
+    HeldLine line;  // unset, or held along a random horizontal direction
+    if (g.chance(0.5)) {
+      const double b = g.uni(-kPi, kPi);
+      line = HeldLine{true, Vec3{std::cos(b), std::sin(b), 0.0}};
+    }
+    const Waypoint wp = plan_next_waypoint(config, planner, pose, q, with_action ? &act : nullptr, rules,
+                                           g.chance(0.8) ? &vp : nullptr, g.chance(0.8) ? &line : nullptr, seen);
+    ASSERT_TRUE(!line.set || (finite(line.direction) && std::fabs(norm(line.direction) - 1.0) < 1e-9)) << "case " << i;
     ASSERT_TRUE(finite(wp.position_m) && fin(wp.yaw_rad) && fin(wp.gimbal_pitch_rad)) << "case " << i;
     ASSERT_LE(std::fabs(wp.yaw_rad), kPi + 1e-12) << "case " << i;
     ASSERT_GE(wp.gimbal_pitch_rad, planner.min_gimbal_pitch_rad) << "case " << i;
     ASSERT_LE(wp.gimbal_pitch_rad, planner.max_gimbal_pitch_rad) << "case " << i;
     ASSERT_EQ(wp.due_in_s, planner.step_s) << "case " << i;
     // One step never asks for more than the planner's speed allows (8 m/s x 0.5 s), and before the
-    // first action the drone holds its position.
+    // first action (or while a lost subject is looked for) the drone holds its position.
     const Vec3 d = wp.position_m - pose.position_m;
     ASSERT_LE(norm(d), planner.max_speed_m_s * planner.step_s + 1e-9) << "case " << i;
-    if (!with_action) {
+    if (!with_action || (!seen && rules.reacquire)) {
       ASSERT_EQ(norm(d), 0.0) << "case " << i;
     }
   }
@@ -221,6 +232,108 @@ TEST(SetpointProperty, FAPP038_FlyBySegmentsFlyTheRayWithoutDistanceKeepingButFr
   with_distance.keep_distance = true;
   const Waypoint bent = plan_next_waypoint(config, planner, pose, q, &act, with_distance);
   EXPECT_GT(std::fabs(bent.position_m.y), 0.1);  // what the rule removed: the step off the line
+}
+
+// A fly-by holds its line: the first moving step fixes the horizontal direction, and when the
+// camera has turned (the heading-frame v turns with it) the next steps stay on that line, forwards
+// only, at the ray search's height. No other style holds a line.
+TEST(SetpointProperty, FAPP042_FlyByHoldsTheLineOfItsFirstStep) {
+  PlannerConfig planner{};
+  planner.step_s = 0.25;
+  static FilmConfig config;
+  config = FilmConfig{};
+  const Vec3 q{10.0, 6.0, 1.0};
+  const float raw[7] = {0.0f, 0.0f, 0.0f, 1.0f, 0.0f, 0.0f, 0.03f};  // forward, a distance the ray never reaches
+  const Action act = sanitize_action(raw);
+  const PlanRules fly_by = plan_rules_for(Style::kFlyBy);
+  ASSERT_TRUE(fly_by.hold_line);
+  HeldLine line;
+  const CameraPose start{Vec3{0.0, 0.0, 5.0}, 0.0, -0.2};
+  plan_next_waypoint(config, planner, start, q, &act, fly_by, nullptr, &line);
+  ASSERT_TRUE(line.set);
+  EXPECT_NEAR(line.direction.x, 1.0, 1e-12);
+  EXPECT_NEAR(line.direction.y, 0.0, 1e-12);
+  // 30 degrees later the camera looks left; the same forward v would leave the line.
+  const CameraPose turned{Vec3{1.0, 0.0, 5.0}, 0.5236, -0.2};
+  const Waypoint free_wp = plan_next_waypoint(config, planner, turned, q, &act, fly_by);
+  const Waypoint held = plan_next_waypoint(config, planner, turned, q, &act, fly_by, nullptr, &line);
+  EXPECT_GT(free_wp.position_m.y, 0.1);
+  EXPECT_DOUBLE_EQ(held.position_m.y, 0.0);
+  EXPECT_NEAR(held.position_m.x - 1.0, (free_wp.position_m.x - 1.0), 1e-12);  // the part along the line
+  EXPECT_DOUBLE_EQ(held.position_m.z, free_wp.position_m.z);
+  // The framing assist aims from where the held waypoint is: turned towards the subject's bearing
+  // from there (outside the dead band), by part of the error.
+  const double bearing = std::atan2(q.y - held.position_m.y, q.x - held.position_m.x);
+  ASSERT_GT(bearing - turned.yaw_rad, config.framing_dead_band_rad);
+  EXPECT_GT(held.yaw_rad, turned.yaw_rad);
+  EXPECT_LT(held.yaw_rad, bearing);
+  // A v that points back along the line: no horizontal step.
+  const float back[7] = {0.0f, 0.0f, 0.0f, -1.0f, 0.0f, 0.0f, 0.03f};
+  const Action reverse = sanitize_action(back);
+  const Waypoint stopped = plan_next_waypoint(config, planner, start, q, &reverse, fly_by, nullptr, &line);
+  EXPECT_DOUBLE_EQ(stopped.position_m.x, 0.0);
+  EXPECT_DOUBLE_EQ(stopped.position_m.y, 0.0);
+  for (Style other : {Style::kFlyThrough, Style::kFollow, Style::kOrbiting, Style::kSuperDolly}) {
+    EXPECT_FALSE(plan_rules_for(other).hold_line) << to_string(other);
+  }
+}
+
+// A fly-by's step is limited to kFlyByPace; the other styles keep the planner's speed limit.
+TEST(SetpointProperty, FAPP043_FlyByFliesAtItsPace) {
+  PlannerConfig planner{};
+  planner.step_s = 0.25;
+  static FilmConfig config;
+  config = FilmConfig{};
+  const CameraPose pose{Vec3{0.0, 0.0, 5.0}, 0.0, -0.2};
+  const Vec3 q{40.0, 8.0, 1.0};
+  const float raw[7] = {0.0f, 0.0f, 0.0f, 1.0f, 0.0f, 0.0f, 0.5f};  // forward, the subject wanted large
+  const Action act = sanitize_action(raw);
+  const PlanRules fly_by = plan_rules_for(Style::kFlyBy);
+  EXPECT_DOUBLE_EQ(fly_by.pace_m_s, kFlyByPace);
+  const Waypoint paced = plan_next_waypoint(config, planner, pose, q, &act, fly_by);
+  EXPECT_NEAR(paced.position_m.x, kFlyByPace * planner.step_s, 1e-12);
+  PlanRules unpaced = fly_by;
+  unpaced.pace_m_s = 0.0;
+  const Waypoint fast = plan_next_waypoint(config, planner, pose, q, &act, unpaced);
+  EXPECT_NEAR(fast.position_m.x, planner.max_speed_m_s * planner.step_s, 1e-12);
+  unpaced.pace_m_s = 20.0;  // above the planner's limit: the limit holds
+  EXPECT_NEAR(plan_next_waypoint(config, planner, pose, q, &act, unpaced).position_m.x,
+              planner.max_speed_m_s * planner.step_s, 1e-12);
+  for (Style other : {Style::kFlyThrough, Style::kFollow, Style::kOrbiting, Style::kSuperDolly}) {
+    EXPECT_DOUBLE_EQ(plan_rules_for(other).pace_m_s, 0.0) << to_string(other);
+  }
+}
+
+// A subject not seen this frame: the waypoint holds the position and turns the camera fully to the
+// predicted subject (as before the first action), in every style but a fly-through, which flies on
+// along its line without turning.
+TEST(SetpointProperty, FAPP044_ALostSubjectIsLookedForInPlaceExceptInAFlyThrough) {
+  PlannerConfig planner{};
+  planner.step_s = 0.25;
+  static FilmConfig config;
+  config = FilmConfig{};
+  const CameraPose pose{Vec3{0.0, 0.0, 5.0}, 0.0, -0.2};
+  const Vec3 behind_left{-6.0, 6.0, 0.9};  // 135 degrees off the camera's heading
+  const float raw[7] = {0.0f, 0.0f, 0.0f, 1.0f, 0.0f, 0.0f, 0.1f};
+  const Action act = sanitize_action(raw);
+  for (Style style : {Style::kFlyBy, Style::kFollow, Style::kOrbiting, Style::kSuperDolly}) {
+    const PlanRules rules = plan_rules_for(style);
+    EXPECT_TRUE(rules.reacquire) << to_string(style);
+    HeldLine line;
+    const Waypoint lost = plan_next_waypoint(config, planner, pose, behind_left, &act, rules, nullptr, &line, false);
+    const Waypoint start = plan_next_waypoint(config, planner, pose, behind_left, nullptr, rules);
+    EXPECT_EQ(norm(lost.position_m - pose.position_m), 0.0) << to_string(style);
+    EXPECT_FALSE(line.set) << to_string(style) << ": a held position fixes no line";
+    EXPECT_DOUBLE_EQ(lost.yaw_rad, start.yaw_rad) << to_string(style);
+    EXPECT_GT(lost.yaw_rad, 2.0) << to_string(style);  // turned most of the way to 135 degrees
+    const Waypoint seen = plan_next_waypoint(config, planner, pose, behind_left, &act, rules, nullptr, nullptr, true);
+    EXPECT_GT(norm(seen.position_m - pose.position_m), 0.0) << to_string(style);
+  }
+  const PlanRules fly_through = plan_rules_for(Style::kFlyThrough);
+  EXPECT_FALSE(fly_through.reacquire);
+  const Waypoint on = plan_next_waypoint(config, planner, pose, behind_left, &act, fly_through, nullptr, nullptr, false);
+  EXPECT_GT(on.position_m.x, 0.0);
+  EXPECT_DOUBLE_EQ(on.yaw_rad, 0.0);
 }
 
 // Follow and super-dolly keep the demo's viewpoint on the subject: the waypoint turns about the
