@@ -28,9 +28,11 @@ struct PrefixTable {
 };
 
 struct ChangePointParams {
-  // Chosen on 30 mixed and 40 single-style demos (seeds 600-629 and 600-607; tools/imitation/README.md).
+  // Chosen on 30 mixed and 40 single-style demos (seeds 600-629 and 600-607; tools/imitation/README.md);
+  // the cut penalty then raised from 1 to 3 because 8 of the closed loop's 100 single-style demos
+  // were cut (6 of them orbits), against 4 at 3, for one boundary of 49 on the tuning set.
   std::size_t min_snippets = 4;       // a segment lasts at least this many snippets (1 s apart)
-  double cut_penalty = 1.0;           // log-probability a cut must gain
+  double cut_penalty = 3.0;           // log-probability a cut must gain
   std::size_t refine_snippets = 2;    // how far (snippets) the refinement may move a cut; 0: off
   std::size_t local_half_window = 1;  // the refinement's local evidence: the network over [k - h, k + h]
 };
