@@ -51,7 +51,7 @@ void keep_viewpoint(const PlannerConfig& planner, const CameraPose& pose, Vec3 q
 
 // Aiming (shot_planner.hpp): the step's horizontal direction of travel bent towards the subject
 // while it is ahead.
-void aim_at_subject(const PlannerConfig& planner, const CameraPose& pose, Vec3 q, Waypoint& wp) {
+void aim_at_subject(const FilmConfig& config, const PlannerConfig& planner, const CameraPose& pose, Vec3 q, Waypoint& wp) {
   const Vec3 step{wp.position_m.x - pose.position_m.x, wp.position_m.y - pose.position_m.y, 0.0};
   const double len = horizontal_norm(step);
   if (!(len > 1e-3) || !finite(len)) return;  // not moving: nothing to aim
@@ -60,7 +60,12 @@ void aim_at_subject(const PlannerConfig& planner, const CameraPose& pose, Vec3 q
   const double along = dot(r, u);
   if (!(along > 0.0) || !finite(along)) return;  // passed (or no usable estimate): fly on
   const Vec3 lateral = r - along * u;
-  move_within_step(planner, pose, wp.position_m + kAimGain * lateral, wp);
+  Vec3 target = wp.position_m + kAimGain * lateral;
+  // A line that passes within kPassOverRadius_m goes over the subject: at least kPassOverClearance_m
+  // above its head (q is its centre), reached before the pass, so the supervisor never has to hold it.
+  const double over = q.z + 0.5 * config.subject_height_m + kPassOverClearance_m;
+  if (horizontal_norm(lateral) < kPassOverRadius_m && target.z < over) target.z = over;
+  move_within_step(planner, pose, target, wp);
 }
 
 // The held line (shot_planner.hpp, hold_line): fixed at the first step that moves horizontally,
@@ -116,7 +121,7 @@ Waypoint plan_next_waypoint(const FilmConfig& config, const PlannerConfig& plann
   if (action != nullptr && rules.hold_line && line != nullptr) hold_line(pose, *line, wp);
   if (action != nullptr && rules.keep_distance) keep_distance(planner, pose, q, wp);
   if (action != nullptr && rules.keep_viewpoint && viewpoint != nullptr) keep_viewpoint(planner, pose, q, *viewpoint, wp);
-  if (action != nullptr && rules.aim_at_subject) aim_at_subject(planner, pose, q, wp);
+  if (action != nullptr && rules.aim_at_subject) aim_at_subject(config, planner, pose, q, wp);
   // Framing assist: the network's w turns the camera as the demo's camera turned; this keeps the
   // subject in the picture against the drift that an open-loop w accumulates.
   if (action != nullptr && !rules.framing_assist) return wp;

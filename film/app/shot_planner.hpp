@@ -34,7 +34,10 @@ Action sanitize_action(const float next[7]);
 //  - aim_at_subject (fly-through): the camera does not turn, and the network's v in that fixed
 //    frame hardly steers towards where a walking subject will be (flights passed it 3-8 m to the
 //    side). While the subject is ahead, the waypoint moves sideways by kAimGain of the subject's
-//    horizontal offset from the line of travel; yaw and pitch are untouched.
+//    horizontal offset from the line of travel; yaw and pitch are untouched. A line that will pass
+//    within kPassOverRadius_m of the subject climbs to kPassOverClearance_m above its head before
+//    the pass: the safety supervisor (3 m from the body unless 2 m above the head) otherwise held
+//    the drone off at 3 m while it climbed, and the flights passed 3-5 m beside the subject.
 //  - steady_distance (orbiting): an orbit keeps one distance, but the network's s wandered over
 //    the demo's whole framing range and the drone followed it in and out by more than a quarter
 //    of the distance; within_demo_framing() then holds s within kSteadyFraming of the median.
@@ -63,6 +66,10 @@ struct PlanRules {
 };
 inline constexpr double kViewpointGain = 0.25;
 inline constexpr double kAimGain = 0.3;
+// Outside the supervisor's keep-out (SafetyLimits: 3 m, 2 m above the head) with a margin, so that
+// the planner, not the supervisor, decides the pass.
+inline constexpr double kPassOverRadius_m = 3.5;
+inline constexpr double kPassOverClearance_m = 2.5;
 inline constexpr double kSteadyFraming = 0.9;
 // The median speed of the fly-by demos the flights were tuned on (1.7-5.7 m/s); 3 and 5 m/s
 // flew worse (film/app/README.md, "Per-style rules").

@@ -139,8 +139,14 @@ Setpoint SafetySupervisor::limit(const SafetyInputs& in, const Setpoint& wanted,
     const double dx = p.x - q.x;
     const double dy = p.y - q.y;
     const double dh = std::sqrt(dx * dx + dy * dy);
-    const double fdx = dx + s.vx_m_s * look;
-    const double fdy = dy + s.vy_m_s * look;
+    // The closest horizontal approach along the look-ahead path, not only at its end: a fast pass
+    // has its end point beyond the subject, and checking that alone let a fly-through cross the
+    // keep-out cylinder 1.5 m below the clearance height.
+    const double vh2 = s.vx_m_s * s.vx_m_s + s.vy_m_s * s.vy_m_s;
+    double tau = vh2 > 1e-12 ? -(dx * s.vx_m_s + dy * s.vy_m_s) / vh2 : 0.0;
+    tau = tau < 0.0 ? 0.0 : (tau > look ? look : tau);
+    const double fdx = dx + s.vx_m_s * tau;
+    const double fdy = dy + s.vy_m_s * tau;
     const double fdh = std::sqrt(fdx * fdx + fdy * fdy);
     const bool above_head = p.z >= head + limits_.min_clearance_over_head_m;
     if (fdh < limits_.min_subject_distance_m && !above_head && dh > 1e-9) {
@@ -155,8 +161,9 @@ Setpoint SafetySupervisor::limit(const SafetyInputs& in, const Setpoint& wanted,
         limited |= kLimitSubjectDistance;
       }
     }
-    if (dh < limits_.min_subject_distance_m && p.z < head + limits_.min_clearance_over_head_m) {
-      // Inside the keep-out cylinder below the clearance height: climb, never descend.
+    if (fdh < limits_.min_subject_distance_m && p.z < head + limits_.min_clearance_over_head_m) {
+      // Inside the keep-out cylinder below the clearance height, or about to enter it: climb, never
+      // descend (the approach is held at the cylinder above until the drone is over the clearance).
       const double climb = (head + limits_.min_clearance_over_head_m - p.z) / look;
       if (s.vz_m_s < climb) {
         s.vz_m_s = climb;

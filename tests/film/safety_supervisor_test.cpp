@@ -189,6 +189,25 @@ TEST(SafetySupervisor, SAF007_GeofenceAltitudeAndSubjectKeepOut) {
   c = s.step(in, Setpoint{-4, 0, -1, 0, 0});
   EXPECT_GT(c.setpoint.vz_m_s, 0.0);
   EXPECT_TRUE(c.limited & kLimitOverhead);
+  // A fast pass: 4 m out at 8 m/s straight over the subject, 0.75 m below the clearance. The
+  // look-ahead's end point (4 m beyond) is outside the cylinder, but the path crosses it: the
+  // approach is held at the cylinder and the drone climbs.
+  in.position_m = {0.0, 4.0, 3.0};
+  c = s.step(in, Setpoint{0, -8, 0, 0, 0});
+  EXPECT_GE(c.setpoint.vy_m_s, -1.0 - 1e-9);
+  EXPECT_GT(c.setpoint.vz_m_s, 0.0);
+  EXPECT_TRUE(c.limited & kLimitSubjectDistance);
+  EXPECT_TRUE(c.limited & kLimitOverhead);
+  // The same pass 3.5 m to the side never comes within 3 m: untouched.
+  in.position_m = {3.5, 4.0, 3.0};
+  c = s.step(in, Setpoint{0, -8, 0, 0, 0});
+  EXPECT_DOUBLE_EQ(c.setpoint.vy_m_s, -8.0);
+  EXPECT_DOUBLE_EQ(c.setpoint.vz_m_s, 0.0);
+  EXPECT_EQ(c.limited, 0u);
+  // Moving away from the subject from inside the cylinder is not held.
+  in.position_m = {0.0, 2.0, 3.0};
+  c = s.step(in, Setpoint{0, 4, 0, 0, 0});
+  EXPECT_DOUBLE_EQ(c.setpoint.vy_m_s, 4.0);
 }
 
 double pick(std::mt19937_64& rng) {

@@ -525,6 +525,18 @@ TEST(SetpointProperty, FAPP040_FlyThroughAimsAtTheSubjectWhileItIsAhead) {
   const Waypoint passed = plan_next_waypoint(config, planner, pose, behind_left, &act, rules);
   const Waypoint passed_line = plan_next_waypoint(config, planner, pose, behind_left, &act, unaimed);
   EXPECT_DOUBLE_EQ(passed.position_m.y, passed_line.position_m.y);
+  // Flying low towards a subject within kPassOverRadius_m of the line: climbs towards
+  // kPassOverClearance_m over its head before the pass; one farther to the side: no climb.
+  const CameraPose low{Vec3{0.0, 0.0, 3.0}, 0.0, -0.2};
+  const double over = ahead_left.z + 0.5 * config.subject_height_m + kPassOverClearance_m;
+  const Waypoint climbing = plan_next_waypoint(config, planner, low, ahead_left, &act, rules);
+  EXPECT_GT(climbing.position_m.z, 3.0);
+  EXPECT_LE(climbing.position_m.z, over + 1e-9);
+  EXPECT_LE(norm(climbing.position_m - low.position_m), planner.max_speed_m_s * planner.step_s + 1e-9);
+  const Vec3 wide{10.0, kPassOverRadius_m + 1.0, 0.9};
+  const Waypoint level = plan_next_waypoint(config, planner, low, wide, &act, rules);
+  const Waypoint level_line = plan_next_waypoint(config, planner, low, wide, &act, unaimed);
+  EXPECT_DOUBLE_EQ(level.position_m.z, level_line.position_m.z);
   for (Style other : {Style::kFlyBy, Style::kFollow, Style::kOrbiting, Style::kSuperDolly}) {
     EXPECT_FALSE(plan_rules_for(other).aim_at_subject) << to_string(other);
   }

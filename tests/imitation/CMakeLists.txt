@@ -10,6 +10,12 @@ if(IMITFILM_HOST_TOOLS AND NOT CMAKE_CROSSCOMPILING AND TARGET imitfilm_imitatio
     SOURCES fault_matrix_test.cpp
     LIBS imitfilm_imitation_test_fixture)
 
+  # IMT-015: a fly-through passing over the subject keeps the clearance, on the simulator's truth.
+  imitfilm_add_gtest(imitation_keep_out_tests
+    SOURCES keep_out_test.cpp
+    LIBS imitfilm_imitation_test_fixture
+    LABELS slow)
+
   # IMT-020..IMT-022: 60 s simulated, sealed; the allocation hooks replace malloc/new for the
   # whole binary, so it is a binary of its own.
   imitfilm_add_gtest(imitation_alloc_tests

@@ -32,9 +32,14 @@ void remove_tree(const std::string& dir) {
 }
 
 std::vector<std::uint8_t> orbiting_style_file(const std::string& dir, double segment_s, double demo_s) {
+  return demo_style_file(dir, sim::Style::kOrbiting, 3, demo_s, segment_s);
+}
+
+std::vector<std::uint8_t> demo_style_file(const std::string& dir, sim::Style style, std::uint64_t seed, double demo_s,
+                                          double segment_s) {
   sim::ClipSpec spec;
-  spec.style = sim::Style::kOrbiting;
-  spec.seed = 3;
+  spec.style = style;
+  spec.seed = seed;
   spec.duration_s = demo_s;
   sim::Clip clip(spec);
   const std::string video = dir + "/demo.avi";

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/geometry/style.hpp"
 #include "tools/imitation/imitation_flight.hpp"
 
 namespace imitfilm::imitation::testing {
@@ -15,9 +16,12 @@ namespace imitfilm::imitation::testing {
 std::string make_temp_dir(const char* tag);
 void remove_tree(const std::string& dir);
 
-// Renders the orbiting demo (seed 3, `demo_s` long, exact Y8 frames) into `dir`, extracts its style
-// and returns the style file bytes. With `segment_s` > 0 the first segment alone is kept, lasting
-// `segment_s` (re-encoded, so the CRC is right).
+// Renders the demo of `style` (`seed`, `demo_s` long, exact Y8 frames) into `dir`, extracts its
+// style and returns the style file bytes. With `segment_s` > 0 the first segment alone is kept,
+// lasting `segment_s` (re-encoded, so the CRC is right).
+std::vector<std::uint8_t> demo_style_file(const std::string& dir, sim::Style style, std::uint64_t seed, double demo_s,
+                                          double segment_s = 0.0);
+// The orbiting demo of seed 3 (the fault matrix's and the 60 s flight's).
 std::vector<std::uint8_t> orbiting_style_file(const std::string& dir, double segment_s = 0.0, double demo_s = 12.0);
 
 // "t=4.23 hover (subject lost)\n..." for failure messages.
