@@ -51,7 +51,7 @@ void keep_viewpoint(const PlannerConfig& planner, const CameraPose& pose, Vec3 q
 
 // Aiming (shot_planner.hpp): the step's horizontal direction of travel bent towards the subject
 // while it is ahead.
-void aim_at_subject(const FilmConfig& config, const PlannerConfig& planner, const CameraPose& pose, Vec3 q, Waypoint& wp) {
+void aim_at_subject(const PlannerConfig& planner, const CameraPose& pose, Vec3 q, Waypoint& wp) {
   const Vec3 step{wp.position_m.x - pose.position_m.x, wp.position_m.y - pose.position_m.y, 0.0};
   const double len = horizontal_norm(step);
   if (!(len > 1e-3) || !finite(len)) return;  // not moving: nothing to aim
@@ -60,12 +60,22 @@ void aim_at_subject(const FilmConfig& config, const PlannerConfig& planner, cons
   const double along = dot(r, u);
   if (!(along > 0.0) || !finite(along)) return;  // passed (or no usable estimate): fly on
   const Vec3 lateral = r - along * u;
-  Vec3 target = wp.position_m + kAimGain * lateral;
-  // A line that passes within kPassOverRadius_m goes over the subject: at least kPassOverClearance_m
-  // above its head (q is its centre), reached before the pass, so the supervisor never has to hold it.
+  move_within_step(planner, pose, wp.position_m + kAimGain * lateral, wp);
+}
+
+// Passing over (shot_planner.hpp, pass_over): a step whose line will pass within kPassOverRadius_m
+// of the subject ahead climbs towards kPassOverClearance_m above its head (q is its centre).
+void pass_over(const FilmConfig& config, const PlannerConfig& planner, const CameraPose& pose, Vec3 q, Waypoint& wp) {
+  const Vec3 step{wp.position_m.x - pose.position_m.x, wp.position_m.y - pose.position_m.y, 0.0};
+  const double len = horizontal_norm(step);
+  if (!(len > 1e-3) || !finite(len)) return;  // not moving: no line to pass on
+  const Vec3 u = (1.0 / len) * step;
+  const Vec3 r{q.x - pose.position_m.x, q.y - pose.position_m.y, 0.0};
+  const double along = dot(r, u);
+  if (!(along > 0.0) || !finite(along)) return;  // passed (or no usable estimate)
   const double over = q.z + 0.5 * config.subject_height_m + kPassOverClearance_m;
-  if (horizontal_norm(lateral) < kPassOverRadius_m && target.z < over) target.z = over;
-  move_within_step(planner, pose, target, wp);
+  if (!(horizontal_norm(r - along * u) < kPassOverRadius_m) || !(wp.position_m.z < over)) return;
+  move_within_step(planner, pose, Vec3{wp.position_m.x, wp.position_m.y, over}, wp);
 }
 
 // The held line (shot_planner.hpp, hold_line): fixed at the first step that moves horizontally,
@@ -121,7 +131,8 @@ Waypoint plan_next_waypoint(const FilmConfig& config, const PlannerConfig& plann
   if (action != nullptr && rules.hold_line && line != nullptr) hold_line(pose, *line, wp);
   if (action != nullptr && rules.keep_distance) keep_distance(planner, pose, q, wp);
   if (action != nullptr && rules.keep_viewpoint && viewpoint != nullptr) keep_viewpoint(planner, pose, q, *viewpoint, wp);
-  if (action != nullptr && rules.aim_at_subject) aim_at_subject(config, planner, pose, q, wp);
+  if (action != nullptr && rules.aim_at_subject) aim_at_subject(planner, pose, q, wp);
+  if (action != nullptr && rules.pass_over) pass_over(config, planner, pose, q, wp);
   // Framing assist: the network's w turns the camera as the demo's camera turned; this keeps the
   // subject in the picture against the drift that an open-loop w accumulates.
   if (action != nullptr && !rules.framing_assist) return wp;
@@ -155,11 +166,13 @@ PlanRules plan_rules_for(Style style) {
     r.framing_assist = false;
     r.keep_distance = false;
     r.aim_at_subject = true;
+    r.pass_over = true;
   }
   if (style == Style::kFlyThrough) r.reacquire = false;
   if (style == Style::kFlyBy) {
     r.keep_distance = false;
     r.hold_line = true;
+    r.pass_over = true;
     r.pace_m_s = kFlyByPace;
   }
   if (style == Style::kFollow || style == Style::kSuperDolly) r.keep_viewpoint = true;

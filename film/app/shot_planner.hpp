@@ -34,10 +34,11 @@ Action sanitize_action(const float next[7]);
 //  - aim_at_subject (fly-through): the camera does not turn, and the network's v in that fixed
 //    frame hardly steers towards where a walking subject will be (flights passed it 3-8 m to the
 //    side). While the subject is ahead, the waypoint moves sideways by kAimGain of the subject's
-//    horizontal offset from the line of travel; yaw and pitch are untouched. A line that will pass
-//    within kPassOverRadius_m of the subject climbs to kPassOverClearance_m above its head before
-//    the pass: the safety supervisor (3 m from the body unless 2 m above the head) otherwise held
-//    the drone off at 3 m while it climbed, and the flights passed 3-5 m beside the subject.
+//    horizontal offset from the line of travel; yaw and pitch are untouched.
+//  - pass_over (fly-through, fly-by): a line that will pass within kPassOverRadius_m of the subject
+//    ahead climbs to kPassOverClearance_m above its head before the pass. The safety supervisor
+//    (3 m from the body unless 2 m above the head) otherwise held the drone off at 3 m while it
+//    climbed: fly-throughs passed 3-5 m beside the subject and fly-by lines bent round it.
 //  - steady_distance (orbiting): an orbit keeps one distance, but the network's s wandered over
 //    the demo's whole framing range and the drone followed it in and out by more than a quarter
 //    of the distance; within_demo_framing() then holds s within kSteadyFraming of the median.
@@ -60,6 +61,7 @@ struct PlanRules {
   bool keep_viewpoint = false;
   bool aim_at_subject = false;
   bool steady_distance = false;
+  bool pass_over = false;
   bool hold_line = false;
   bool reacquire = true;
   double pace_m_s = 0.0;
@@ -92,9 +94,9 @@ struct Viewpoint {
 // The next waypoint: plan_waypoint() along the action (or, before the first action, hold the
 // current position), within rules.pace_m_s, then, once there is an action, the held line
 // (rules.hold_line, with `line`), distance keeping (rules.keep_distance), viewpoint keeping
-// (rules.keep_viewpoint) and aiming (rules.aim_at_subject), then the framing assist: `gain`
-// (config.framing_gain once there is an action, 1 before) of the subject's bearing and elevation
-// error beyond the dead band is corrected; before the first action it always runs, with
+// (rules.keep_viewpoint), aiming (rules.aim_at_subject) and passing over (rules.pass_over), then
+// the framing assist: `gain` (config.framing_gain once there is an action, 1 before) of the
+// subject's bearing and elevation error beyond the dead band is corrected; before the first action it always runs, with
 // rules.framing_assist false it does not once there is an action. A subject that is not seen
 // this frame (`subject_seen` false) with rules.reacquire is planned for as before the first action.
 // `subject_centre_m` is the predicted centre of the subject at the waypoint's due time.

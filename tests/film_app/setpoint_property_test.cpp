@@ -121,6 +121,7 @@ TEST(SetpointProperty, FAPP021_WaypointIsFiniteForAnyActionAndSubjectCentre) {
     rules.keep_distance = g.chance(0.7);
     rules.keep_viewpoint = g.chance(0.5);
     rules.aim_at_subject = g.chance(0.3);
+    rules.pass_over = g.chance(0.3);
     rules.hold_line = g.chance(0.5);
     rules.reacquire = g.chance(0.7);
     rules.pace_m_s = g.chance(0.5) ? g.wild(g.uni(-2.0, 12.0)) : 0.0;
@@ -533,10 +534,26 @@ TEST(SetpointProperty, FAPP040_FlyThroughAimsAtTheSubjectWhileItIsAhead) {
   EXPECT_GT(climbing.position_m.z, 3.0);
   EXPECT_LE(climbing.position_m.z, over + 1e-9);
   EXPECT_LE(norm(climbing.position_m - low.position_m), planner.max_speed_m_s * planner.step_s + 1e-9);
+  // (Without the aiming here, which would turn the line towards the subject and so over it.)
   const Vec3 wide{10.0, kPassOverRadius_m + 1.0, 0.9};
-  const Waypoint level = plan_next_waypoint(config, planner, low, wide, &act, rules);
-  const Waypoint level_line = plan_next_waypoint(config, planner, low, wide, &act, unaimed);
+  PlanRules flat = unaimed;
+  flat.pass_over = false;
+  const Waypoint level = plan_next_waypoint(config, planner, low, wide, &act, unaimed);
+  const Waypoint level_line = plan_next_waypoint(config, planner, low, wide, &act, flat);
   EXPECT_DOUBLE_EQ(level.position_m.z, level_line.position_m.z);
+  EXPECT_GT(plan_next_waypoint(config, planner, low, ahead_left, &act, unaimed).position_m.z, 3.0);
+  // A fly-by passes over the same way (its line is not bent sideways: the climb keeps x and y).
+  const PlanRules fly_by = plan_rules_for(Style::kFlyBy);
+  EXPECT_TRUE(fly_by.pass_over && rules.pass_over);
+  PlanRules fly_by_level = fly_by;
+  fly_by_level.pass_over = false;
+  const Waypoint by = plan_next_waypoint(config, planner, low, ahead_left, &act, fly_by);
+  const Waypoint by_level = plan_next_waypoint(config, planner, low, ahead_left, &act, fly_by_level);
+  EXPECT_GT(by.position_m.z, by_level.position_m.z);
+  EXPECT_LE(by.position_m.z, over + 1e-9);
+  for (Style other : {Style::kFollow, Style::kOrbiting, Style::kSuperDolly}) {
+    EXPECT_FALSE(plan_rules_for(other).pass_over) << to_string(other);
+  }
   for (Style other : {Style::kFlyBy, Style::kFollow, Style::kOrbiting, Style::kSuperDolly}) {
     EXPECT_FALSE(plan_rules_for(other).aim_at_subject) << to_string(other);
   }
