@@ -180,4 +180,9 @@ PlanRules plan_rules_for(Style style) {
   return r;
 }
 
+PlanRules look_back_if_more_to_fly(PlanRules rules, bool segments_after, double subject_lost_s) {
+  if (segments_after && subject_lost_s >= kLookBackAfterS) rules.reacquire = true;
+  return rules;
+}
+
 }  // namespace imitfilm::film::app

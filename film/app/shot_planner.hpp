@@ -116,4 +116,12 @@ double within_demo_framing(const StyleSegment& segment, PlanRules rules, double 
 // The rules of a segment of this style (film/app/README.md, "Framing").
 PlanRules plan_rules_for(Style style);
 
+// A fly-through's subject is behind it after the pass, and the supervisor ends the shot after 5 s
+// without it, so in a mixed demo the segments after a fly-through were never flown. With segments
+// still to fly, a segment without reacquire (a fly-through) looks for a subject lost for
+// kLookBackAfterS (its last seconds then turn, against its style, to save the rest of the shot);
+// the last segment keeps its rules.
+inline constexpr double kLookBackAfterS = 3.0;
+PlanRules look_back_if_more_to_fly(PlanRules rules, bool segments_after, double subject_lost_s);
+
 }  // namespace imitfilm::film::app

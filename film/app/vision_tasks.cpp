@@ -278,7 +278,10 @@ void CameraMotionTask::run(rt::TaskContext& ctx) {
     q.z += a.config_.subject_height_m / 2.0;
     // The segment's style picks the planner's rules (shot_planner.hpp, PlanRules, plan_rules_for).
     const StyleSegment& seg = a.style_.segments[a.vision_.segment < kMaxSegments ? a.vision_.segment : 0];
-    const PlanRules rules = seg.style < kNumStyles ? plan_rules_for(static_cast<Style>(seg.style)) : PlanRules{};
+    const double lost_s = visible ? 0.0 : static_cast<double>(ctx.release_ns - o.subject_last_seen_ns) * 1e-9;
+    const PlanRules rules = look_back_if_more_to_fly(
+        seg.style < kNumStyles ? plan_rules_for(static_cast<Style>(seg.style)) : PlanRules{},
+        static_cast<std::size_t>(a.vision_.segment) + 1 < a.style_.n_segments, lost_s);
     // The demo's viewpoint on the subject (style file start_orient), where it and the subject's
     // heading are known.
     Viewpoint viewpoint{};

@@ -337,6 +337,33 @@ TEST(SetpointProperty, FAPP044_ALostSubjectIsLookedForInPlaceExceptInAFlyThrough
   EXPECT_DOUBLE_EQ(on.yaw_rad, 0.0);
 }
 
+// A fly-through with segments after it looks for a subject lost kLookBackAfterS, so that the shot
+// lives on to fly them; the last segment, and a subject lost for less, keep the fly-through's rules.
+TEST(SetpointProperty, FAPP045_AFlyThroughWithSegmentsAfterItLooksBackForALostSubject) {
+  const PlanRules fly_through = plan_rules_for(Style::kFlyThrough);
+  ASSERT_FALSE(fly_through.reacquire);
+  EXPECT_FALSE(look_back_if_more_to_fly(fly_through, true, kLookBackAfterS - 0.25).reacquire);
+  EXPECT_TRUE(look_back_if_more_to_fly(fly_through, true, kLookBackAfterS).reacquire);
+  EXPECT_FALSE(look_back_if_more_to_fly(fly_through, false, 10.0).reacquire);
+  // Nothing else changes, and a style that reacquires anyway keeps doing so.
+  const PlanRules looking = look_back_if_more_to_fly(fly_through, true, 4.0);
+  EXPECT_EQ(looking.framing_assist, fly_through.framing_assist);
+  EXPECT_EQ(looking.aim_at_subject, fly_through.aim_at_subject);
+  EXPECT_EQ(looking.pass_over, fly_through.pass_over);
+  EXPECT_TRUE(look_back_if_more_to_fly(plan_rules_for(Style::kFollow), false, 0.0).reacquire);
+  // Looking back means what reacquire means: hold and turn to the predicted subject.
+  PlannerConfig planner{};
+  static FilmConfig config;
+  config = FilmConfig{};
+  const CameraPose pose{Vec3{0.0, 0.0, 5.0}, 0.0, -0.2};
+  const Vec3 behind{-8.0, 1.0, 0.9};
+  const float raw[7] = {0.0f, 0.0f, 0.0f, 1.0f, 0.0f, 0.0f, 0.1f};
+  const Action act = sanitize_action(raw);
+  const Waypoint wp = plan_next_waypoint(config, planner, pose, behind, &act, looking, nullptr, nullptr, false);
+  EXPECT_EQ(norm(wp.position_m - pose.position_m), 0.0);
+  EXPECT_GT(std::fabs(wp.yaw_rad), 2.0);
+}
+
 // Follow and super-dolly keep the demo's viewpoint on the subject: the waypoint turns about the
 // subject towards bearing = heading - phi, at its distance; the other styles and a missing
 // viewpoint leave it where the ray search put it.
