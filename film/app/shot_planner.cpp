@@ -49,32 +49,35 @@ void keep_viewpoint(const PlannerConfig& planner, const CameraPose& pose, Vec3 q
   move_within_step(planner, pose, Vec3{q.x + h * rt::det::cos(b), q.y + h * rt::det::sin(b), wp.position_m.z}, wp);
 }
 
-// Aiming (shot_planner.hpp): the step's horizontal direction of travel bent towards the subject
-// while it is ahead.
-void aim_at_subject(const PlannerConfig& planner, const CameraPose& pose, Vec3 q, Waypoint& wp) {
+// The subject's horizontal offset from the line of the step (pose -> waypoint), while the drone moves
+// and the subject is ahead on that line; false when not moving, passed, or no usable estimate.
+bool offset_from_line_ahead(const CameraPose& pose, Vec3 q, const Waypoint& wp, Vec3& lateral) {
   const Vec3 step{wp.position_m.x - pose.position_m.x, wp.position_m.y - pose.position_m.y, 0.0};
   const double len = horizontal_norm(step);
-  if (!(len > 1e-3) || !finite(len)) return;  // not moving: nothing to aim
+  if (!(len > 1e-3) || !finite(len)) return false;
   const Vec3 u = (1.0 / len) * step;
   const Vec3 r{q.x - pose.position_m.x, q.y - pose.position_m.y, 0.0};
   const double along = dot(r, u);
-  if (!(along > 0.0) || !finite(along)) return;  // passed (or no usable estimate): fly on
-  const Vec3 lateral = r - along * u;
+  if (!(along > 0.0) || !finite(along)) return false;
+  lateral = r - along * u;
+  return true;
+}
+
+// Aiming (shot_planner.hpp): the step's horizontal direction of travel bent towards the subject
+// while it is ahead.
+void aim_at_subject(const PlannerConfig& planner, const CameraPose& pose, Vec3 q, Waypoint& wp) {
+  Vec3 lateral{};
+  if (!offset_from_line_ahead(pose, q, wp, lateral)) return;  // not moving, or passed: fly on
   move_within_step(planner, pose, wp.position_m + kAimGain * lateral, wp);
 }
 
 // Passing over (shot_planner.hpp, pass_over): a step whose line will pass within kPassOverRadius_m
 // of the subject ahead climbs towards kPassOverClearance_m above its head (q is its centre).
 void pass_over(const FilmConfig& config, const PlannerConfig& planner, const CameraPose& pose, Vec3 q, Waypoint& wp) {
-  const Vec3 step{wp.position_m.x - pose.position_m.x, wp.position_m.y - pose.position_m.y, 0.0};
-  const double len = horizontal_norm(step);
-  if (!(len > 1e-3) || !finite(len)) return;  // not moving: no line to pass on
-  const Vec3 u = (1.0 / len) * step;
-  const Vec3 r{q.x - pose.position_m.x, q.y - pose.position_m.y, 0.0};
-  const double along = dot(r, u);
-  if (!(along > 0.0) || !finite(along)) return;  // passed (or no usable estimate)
+  Vec3 lateral{};
+  if (!offset_from_line_ahead(pose, q, wp, lateral)) return;
   const double over = q.z + 0.5 * config.subject_height_m + kPassOverClearance_m;
-  if (!(horizontal_norm(r - along * u) < kPassOverRadius_m) || !(wp.position_m.z < over)) return;
+  if (!(horizontal_norm(lateral) < kPassOverRadius_m) || !(wp.position_m.z < over)) return;
   move_within_step(planner, pose, Vec3{wp.position_m.x, wp.position_m.y, over}, wp);
 }
 
@@ -167,8 +170,8 @@ PlanRules plan_rules_for(Style style) {
     r.keep_distance = false;
     r.aim_at_subject = true;
     r.pass_over = true;
+    r.reacquire = false;
   }
-  if (style == Style::kFlyThrough) r.reacquire = false;
   if (style == Style::kFlyBy) {
     r.keep_distance = false;
     r.hold_line = true;

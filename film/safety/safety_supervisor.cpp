@@ -140,8 +140,8 @@ Setpoint SafetySupervisor::limit(const SafetyInputs& in, const Setpoint& wanted,
     const double dy = p.y - q.y;
     const double dh = std::sqrt(dx * dx + dy * dy);
     // The closest horizontal approach along the look-ahead path, not only at its end: a fast pass
-    // has its end point beyond the subject, and checking that alone let a fly-through cross the
-    // keep-out cylinder 1.5 m below the clearance height.
+    // has its end point beyond the subject, and checking that alone let fly-throughs cross the
+    // keep-out cylinder up to 0.9 m below the clearance height (tests/imitation, IMT-015).
     const double vh2 = s.vx_m_s * s.vx_m_s + s.vy_m_s * s.vy_m_s;
     double tau = vh2 > 1e-12 ? -(dx * s.vx_m_s + dy * s.vy_m_s) / vh2 : 0.0;
     tau = tau < 0.0 ? 0.0 : (tau > look ? look : tau);
