@@ -81,6 +81,16 @@ void pass_over(const FilmConfig& config, const PlannerConfig& planner, const Cam
   move_within_step(planner, pose, Vec3{wp.position_m.x, wp.position_m.y, over}, wp);
 }
 
+// Retreating (shot_planner.hpp, retreat_only): the step without its forward part along the
+// camera's horizontal axis.
+void retreat_only(const CameraPose& pose, Waypoint& wp) {
+  const double fx = rt::det::cos(pose.yaw_rad), fy = rt::det::sin(pose.yaw_rad);
+  const double forward = (wp.position_m.x - pose.position_m.x) * fx + (wp.position_m.y - pose.position_m.y) * fy;
+  if (!(forward > 0.0) || !finite(forward)) return;
+  wp.position_m.x -= forward * fx;
+  wp.position_m.y -= forward * fy;
+}
+
 // The held line (shot_planner.hpp, hold_line): fixed at the first step that moves horizontally,
 // then each step keeps only its forward part along it (never backwards), at the waypoint's height.
 void hold_line(const CameraPose& pose, HeldLine& line, Waypoint& wp) {
@@ -136,6 +146,7 @@ Waypoint plan_next_waypoint(const FilmConfig& config, const PlannerConfig& plann
   if (action != nullptr && rules.keep_viewpoint && viewpoint != nullptr) keep_viewpoint(planner, pose, q, *viewpoint, wp);
   if (action != nullptr && rules.aim_at_subject) aim_at_subject(planner, pose, q, wp);
   if (action != nullptr && rules.pass_over) pass_over(config, planner, pose, q, wp);
+  if (action != nullptr && rules.retreat_only) retreat_only(pose, wp);
   // Framing assist: the network's w turns the camera as the demo's camera turned; this keeps the
   // subject in the picture against the drift that an open-loop w accumulates.
   if (action != nullptr && !rules.framing_assist) return wp;
@@ -179,6 +190,7 @@ PlanRules plan_rules_for(Style style) {
     r.pace_m_s = kFlyByPace;
   }
   if (style == Style::kFollow || style == Style::kSuperDolly) r.keep_viewpoint = true;
+  if (style == Style::kSuperDolly) r.retreat_only = true;
   if (style == Style::kOrbiting) r.steady_distance = true;
   return r;
 }

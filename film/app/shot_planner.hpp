@@ -50,6 +50,10 @@ Action sanitize_action(const float next[7]);
 //    the wanted distance, so it went to the ray's closest approach at the speed limit (7.2-7.6 m/s
 //    flown, demos 1.7-5.7 m/s) and passed so fast and close that the camera lost the subject. The
 //    step is limited to this speed; 0 leaves the planner's limit.
+//  - retreat_only (super-dolly): a super-dolly moves backwards before a subject that walks at it,
+//    but distance and viewpoint keeping stepped towards the subject in 21-30 % of the moving frames
+//    of the failing flights (the style allows 20 %); the step's forward part along the camera's
+//    horizontal axis is removed.
 //  - reacquire (every style but fly-through): while the subject is not seen, the waypoint holds
 //    the position and turns the camera to the predicted subject, as before the first action; the
 //    safety supervisor's hover lets that turn through (film/safety). Without it, a camera that lost
@@ -63,6 +67,7 @@ struct PlanRules {
   bool steady_distance = false;
   bool pass_over = false;
   bool hold_line = false;
+  bool retreat_only = false;
   bool reacquire = true;
   double pace_m_s = 0.0;
 };
@@ -94,7 +99,8 @@ struct Viewpoint {
 // The next waypoint: plan_waypoint() along the action (or, before the first action, hold the
 // current position), within rules.pace_m_s, then, once there is an action, the held line
 // (rules.hold_line, with `line`), distance keeping (rules.keep_distance), viewpoint keeping
-// (rules.keep_viewpoint), aiming (rules.aim_at_subject) and passing over (rules.pass_over), then
+// (rules.keep_viewpoint), aiming (rules.aim_at_subject), passing over (rules.pass_over) and
+// retreating (rules.retreat_only), then
 // the framing assist: `gain` (config.framing_gain once there is an action, 1 before) of the
 // subject's bearing and elevation error beyond the dead band is corrected; before the first action it always runs, with
 // rules.framing_assist false it does not once there is an action. A subject that is not seen

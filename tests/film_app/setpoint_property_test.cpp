@@ -122,6 +122,7 @@ TEST(SetpointProperty, FAPP021_WaypointIsFiniteForAnyActionAndSubjectCentre) {
     rules.keep_viewpoint = g.chance(0.5);
     rules.aim_at_subject = g.chance(0.3);
     rules.pass_over = g.chance(0.3);
+    rules.retreat_only = g.chance(0.3);
     rules.hold_line = g.chance(0.5);
     rules.reacquire = g.chance(0.7);
     rules.pace_m_s = g.chance(0.5) ? g.wild(g.uni(-2.0, 12.0)) : 0.0;
@@ -337,6 +338,43 @@ TEST(SetpointProperty, FAPP044_ALostSubjectIsLookedForInPlaceExceptInAFlyThrough
   EXPECT_DOUBLE_EQ(on.yaw_rad, 0.0);
 }
 
+// A super-dolly only retreats: a step towards the subject (along the camera's horizontal axis) loses
+// its forward part and keeps its sideways and vertical parts; a backward step is untouched. No other
+// style has the rule.
+TEST(SetpointProperty, FAPP046_ASuperDollyNeverStepsForwards) {
+  PlannerConfig planner{};
+  static FilmConfig config;
+  config = FilmConfig{};
+  const CameraPose pose{Vec3{0.0, 0.0, 5.0}, 0.0, -0.2};  // looking east
+  const Vec3 q{8.0, 0.0, 0.9};
+  const PlanRules dolly = plan_rules_for(Style::kSuperDolly);
+  ASSERT_TRUE(dolly.retreat_only);
+  PlanRules plain = dolly;
+  plain.retreat_only = false;
+  plain.keep_distance = false;
+  plain.keep_viewpoint = false;
+  PlanRules retreating = plain;
+  retreating.retreat_only = true;
+  const float ahead_left[7] = {0.0f, 0.0f, 0.0f, 0.8f, 0.6f, 0.0f, 0.1f};  // forward and left
+  const Action towards = sanitize_action(ahead_left);
+  const Waypoint free_wp = plan_next_waypoint(config, planner, pose, q, &towards, plain);
+  const Waypoint held = plan_next_waypoint(config, planner, pose, q, &towards, retreating);
+  ASSERT_GT(free_wp.position_m.x, 0.1);
+  EXPECT_NEAR(held.position_m.x, 0.0, 1e-12);
+  EXPECT_DOUBLE_EQ(held.position_m.y, free_wp.position_m.y);
+  EXPECT_DOUBLE_EQ(held.position_m.z, free_wp.position_m.z);
+  const float back_right[7] = {0.0f, 0.0f, 0.0f, -0.8f, -0.6f, 0.0f, 0.05f};  // far: the ray goes back
+  const Action away = sanitize_action(back_right);
+  const Waypoint back_free = plan_next_waypoint(config, planner, pose, q, &away, plain);
+  const Waypoint back_held = plan_next_waypoint(config, planner, pose, q, &away, retreating);
+  ASSERT_LT(back_free.position_m.x, -0.1);
+  EXPECT_DOUBLE_EQ(back_held.position_m.x, back_free.position_m.x);
+  EXPECT_DOUBLE_EQ(back_held.position_m.y, back_free.position_m.y);
+  for (Style other : {Style::kFlyBy, Style::kFlyThrough, Style::kFollow, Style::kOrbiting}) {
+    EXPECT_FALSE(plan_rules_for(other).retreat_only) << to_string(other);
+  }
+}
+
 // A fly-through with segments after it looks for a subject lost kLookBackAfterS, so that the shot
 // lives on to fly them; the last segment, and a subject lost for less, keep the fly-through's rules.
 TEST(SetpointProperty, FAPP045_AFlyThroughWithSegmentsAfterItLooksBackForALostSubject) {
@@ -382,6 +420,7 @@ TEST(SetpointProperty, FAPP039_FollowAndSuperDollyTurnTowardsTheDemosViewpoint) 
     PlanRules rules = plan_rules_for(style);
     EXPECT_TRUE(rules.keep_viewpoint) << to_string(style);
     rules.keep_distance = false;  // the viewpoint rule alone
+    rules.retreat_only = false;
     const Waypoint wp = plan_next_waypoint(config, planner, pose, q, &act, rules, &behind);
     const double before = std::atan2(pose.position_m.y - q.y, pose.position_m.x - q.x);  // -pi/2
     const double after = std::atan2(wp.position_m.y - q.y, wp.position_m.x - q.x);
