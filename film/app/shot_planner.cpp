@@ -89,6 +89,8 @@ void retreat_only(const CameraPose& pose, Waypoint& wp) {
   if (!(forward > 0.0) || !finite(forward)) return;
   wp.position_m.x -= forward * fx;
   wp.position_m.y -= forward * fy;
+  wp.moved = !(wp.position_m.x == pose.position_m.x && wp.position_m.y == pose.position_m.y &&
+               wp.position_m.z == pose.position_m.z);
 }
 
 // The held line (shot_planner.hpp, hold_line): fixed at the first step that moves horizontally,

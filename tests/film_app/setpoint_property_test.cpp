@@ -361,6 +361,12 @@ TEST(SetpointProperty, FAPP046_ASuperDollyNeverStepsForwards) {
   const Waypoint held = plan_next_waypoint(config, planner, pose, q, &towards, retreating);
   ASSERT_GT(free_wp.position_m.x, 0.1);
   EXPECT_NEAR(held.position_m.x, 0.0, 1e-12);
+  EXPECT_TRUE(held.moved);  // sideways: still a move
+  const float straight[7] = {0.0f, 0.0f, 0.0f, 1.0f, 0.0f, 0.0f, 0.1f};  // straight at the subject
+  const Action at = sanitize_action(straight);
+  const Waypoint stopped = plan_next_waypoint(config, planner, pose, q, &at, retreating);
+  EXPECT_NEAR(stopped.position_m.x, 0.0, 1e-12);
+  EXPECT_FALSE(stopped.moved);
   EXPECT_DOUBLE_EQ(held.position_m.y, free_wp.position_m.y);
   EXPECT_DOUBLE_EQ(held.position_m.z, free_wp.position_m.z);
   const float back_right[7] = {0.0f, 0.0f, 0.0f, -0.8f, -0.6f, 0.0f, 0.05f};  // far: the ray goes back
