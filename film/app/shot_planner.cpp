@@ -93,23 +93,92 @@ void retreat_only(const CameraPose& pose, Waypoint& wp) {
                wp.position_m.z == pose.position_m.z);
 }
 
-// The held line (shot_planner.hpp, hold_line): fixed at the first step that moves horizontally,
-// then each step keeps only its forward part along it (never backwards), at the waypoint's height.
-void hold_line(const CameraPose& pose, HeldLine& line, Waypoint& wp) {
+// The subject's horizontal offset from the drone at the held line's planned pass (shot_planner.hpp,
+// hold_line): where the subject filter's velocity takes it by then. Non-finite inputs count as 0,
+// and a prediction that overflows falls back to the subject's position now.
+Vec3 offset_at_pass(const CameraPose& pose, Vec3 q, const HeldLine& line) {
+  const double t = finite(line.pass_in_s) && line.pass_in_s > 0.0 ? line.pass_in_s : 0.0;
+  const Vec3 v = finite(line.subject_velocity_m_s) ? line.subject_velocity_m_s : Vec3{};
+  const Vec3 now{q.x - pose.position_m.x, q.y - pose.position_m.y, 0.0};
+  const Vec3 then{now.x + t * v.x, now.y + t * v.y, 0.0};
+  return finite(then) ? then : now;
+}
+
+Vec3 left_of(Vec3 u) { return Vec3{-u.y, u.x, 0.0}; }
+
+// The held line's first direction (hold_line): the network's step, turned towards the pass point
+// where it would miss the subject by more than kFlyByMaxMissRatio of the distance (or leave it
+// behind), keeping the side; the miss is then at least kFlyByMinMiss_m, kept for re-aiming.
+void fix_line(const CameraPose& pose, Vec3 q, Vec3 step_direction, HeldLine& line) {
+  line.direction = step_direction;
+  line.set = true;
+  const Vec3 r = offset_at_pass(pose, q, line);
+  const double d = horizontal_norm(r);
+  if (finite(d) && d > 1.0) {
+    const double along = dot(r, line.direction);
+    const Vec3 lateral = r - along * line.direction;
+    const double l = horizontal_norm(lateral);
+    if (!(along > 0.0) || l > kFlyByMaxMissRatio * d) {
+      // The direction to the pass point turned by asin(kFlyByMaxMissRatio) away from the subject's
+      // side (the subject on the left: turned clockwise), so that the subject stays on that side.
+      const Vec3 towards = (1.0 / d) * r;
+      const double side = dot(r, left_of(line.direction)) < 0.0 ? -1.0 : 1.0;
+      const double sn = kFlyByMaxMissRatio, cs = std::sqrt(1.0 - sn * sn);
+      line.direction = cs * towards - (side * sn) * left_of(towards);
+    }
+    const double miss = dot(r, left_of(line.direction));
+    line.miss_m = miss < 0.0 ? -std::fmax(-miss, kFlyByMinMiss_m) : std::fmax(miss, kFlyByMinMiss_m);
+  }
+  line.first_direction = line.direction;
+}
+
+// Re-aiming (hold_line): the direction that passes the predicted subject at the kept miss (two fixed
+// iterations, the miss is measured across the line), within kFlyByMaxReaimRad of the first one.
+void reaim_line(const CameraPose& pose, Vec3 q, HeldLine& line) {
+  const Vec3 r = offset_at_pass(pose, q, line);
+  if (!finite(line.miss_m)) return;
+  for (int i = 0; i < 2; ++i) {
+    const Vec3 aim = r - line.miss_m * left_of(line.direction);
+    const double n = horizontal_norm(aim);
+    if (!(n > 1.0) || !finite(n)) return;  // at the pass point: keep the line
+    line.direction = (1.0 / n) * aim;
+  }
+  const double first = rt::det::atan2(line.first_direction.y, line.first_direction.x);
+  const double turned = rt::det::wrap_pi(rt::det::atan2(line.direction.y, line.direction.x) - first);
+  const double b = first + clamp(turned, -kFlyByMaxReaimRad, kFlyByMaxReaimRad);
+  line.direction = Vec3{rt::det::cos(b), rt::det::sin(b), 0.0};
+}
+
+// The held line (shot_planner.hpp, hold_line): fixed at the first step that moves horizontally and
+// re-aimed until kFlyByReaimUntilS before the pass; every later step goes along it, at the waypoint's
+// height, as far as `step_m` allows.
+void hold_line(const CameraPose& pose, Vec3 q, double step_m, HeldLine& line, Waypoint& wp) {
   const Vec3 step{wp.position_m.x - pose.position_m.x, wp.position_m.y - pose.position_m.y, 0.0};
   const double len = horizontal_norm(step);
   if (!finite(len)) return;
   if (!line.set) {
-    if (!(len > kMinLineStep_m)) return;
-    line.direction = (1.0 / len) * step;
-    line.set = true;
+    if (len > kMinLineStep_m) fix_line(pose, q, (1.0 / len) * step, line);
     return;
   }
-  const double along = dot(step, line.direction);
-  const double forward = finite(along) && along > 0.0 ? along : 0.0;
+  if (finite(line.pass_in_s) && line.pass_in_s > kFlyByReaimUntilS) reaim_line(pose, q, line);
+  // The full step, less what the waypoint climbs or sinks (the ray search's height), within step_m.
+  const double dz = wp.position_m.z - pose.position_m.z;
+  const double room = finite(step_m) && step_m > 0.0 ? step_m * step_m - dz * dz : 0.0;
+  const double forward = finite(room) && room > 0.0 ? std::sqrt(room) : 0.0;
   wp.position_m.x = pose.position_m.x + forward * line.direction.x;
   wp.position_m.y = pose.position_m.y + forward * line.direction.y;
   wp.moved = forward > 0.0 || wp.position_m.z != pose.position_m.z;
+}
+
+// The pace before a held line's pass (shot_planner.hpp, pace_m_s): the speed that reaches the pass
+// point at the pass time, within [kFlyByMinPace, pace]; the pace itself once the pass is due or the
+// pass point is behind.
+double pace_to_pass(const CameraPose& pose, Vec3 q, const HeldLine& line, double pace) {
+  if (!line.set || !(finite(line.pass_in_s) && line.pass_in_s > 0.0)) return pace;
+  const double along = dot(offset_at_pass(pose, q, line), line.direction);
+  if (!(along > 0.0) || !finite(along)) return pace;
+  const double v = along / line.pass_in_s;
+  return v < kFlyByMinPace ? (kFlyByMinPace < pace ? kFlyByMinPace : pace) : (v < pace ? v : pace);
 }
 
 }  // namespace
@@ -136,6 +205,8 @@ Waypoint plan_next_waypoint(const FilmConfig& config, const PlannerConfig& plann
   if (!subject_seen && rules.reacquire) action = nullptr;
   PlannerConfig paced = planner;
   if (rules.pace_m_s > 0.0 && rules.pace_m_s < paced.max_speed_m_s) paced.max_speed_m_s = rules.pace_m_s;
+  if (action != nullptr && rules.hold_line && line != nullptr && finite(q))
+    paced.max_speed_m_s = pace_to_pass(pose, q, *line, paced.max_speed_m_s);
   Action act = action != nullptr ? *action : Action{};
   Waypoint wp = plan_waypoint(paced, config.intrinsics, pose, q, act);
   if (action == nullptr) {
@@ -143,7 +214,7 @@ Waypoint plan_next_waypoint(const FilmConfig& config, const PlannerConfig& plann
     wp.moved = false;
   }
   if (!finite(q)) return wp;
-  if (action != nullptr && rules.hold_line && line != nullptr) hold_line(pose, *line, wp);
+  if (action != nullptr && rules.hold_line && line != nullptr) hold_line(pose, q, paced.max_speed_m_s * paced.step_s, *line, wp);
   if (action != nullptr && rules.keep_distance) keep_distance(planner, pose, q, wp);
   if (action != nullptr && rules.keep_viewpoint && viewpoint != nullptr) keep_viewpoint(planner, pose, q, *viewpoint, wp);
   if (action != nullptr && rules.aim_at_subject) aim_at_subject(planner, pose, q, wp);

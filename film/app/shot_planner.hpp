@@ -45,11 +45,28 @@ Action sanitize_action(const float next[7]);
 //  - hold_line (fly-by): a fly-by is a straight line, but the network's v is in the heading frame,
 //    and the heading turns with the camera that follows the subject, so the path bent into a
 //    pursuit curve round it. The line's horizontal direction is fixed at the segment's first
-//    moving waypoint (HeldLine), and every later step keeps only its part along that line.
+//    moving waypoint (HeldLine), and the drone flies on along it at every later step, whatever
+//    the network's v says along it (a fly-by never stops: flights whose v turned back along the
+//    line hovered and were read as orbits). The line is aimed where the pass will happen:
+//     - where the subject will be at the segment's pass (kFlyByPassAt of the segment, the middle
+//       of the demos' 0.3-0.7), from the subject filter's velocity; the subjects walked 20-26 m
+//       in the 18 s that the closed loop's fly-bys were judged on, and lines aimed at where the
+//       subject was missed it by most of that;
+//     - missing it by at most kFlyByMaxMissRatio of the distance to that point, and by at least
+//       kFlyByMinMiss_m, on the side the network chose. Lines that missed by a third or more of
+//       the distance were read as orbits: from 11-25 m away (the demos started 12-79 m away) the
+//       pass was a slow arc;
+//     - re-aimed each step until kFlyByReaimUntilS before the pass, as the velocity estimate
+//       settles, but never more than kFlyByMaxReaimRad off the first direction (the simulator's
+//       judge wants a straight line: a bend of 23 degrees would reach its 10 % limit).
 //  - pace_m_s (fly-by, kFlyByPace): on a line that passes the subject the ray search never meets
 //    the wanted distance, so it went to the ray's closest approach at the speed limit (7.2-7.6 m/s
 //    flown, demos 1.7-5.7 m/s) and passed so fast and close that the camera lost the subject. The
-//    step is limited to this speed; 0 leaves the planner's limit.
+//    step is limited to this speed; 0 leaves the planner's limit. With a held line, before the pass
+//    the step is slower still: the speed that reaches the pass point at the pass time, at least
+//    kFlyByMinPace. At 4 m/s from 11-25 m away, the flights passed at 0.07-0.36 of the segment and
+//    filmed mostly the drone flying away from its subject, which read as orbit, follow or
+//    super-dolly.
 //  - retreat_only (super-dolly): a super-dolly moves backwards before a subject that walks at it,
 //    but distance and viewpoint keeping stepped towards the subject in 21-30 % of the moving frames
 //    of the failing flights (the style allows 20 %); the step's forward part along the camera's
@@ -81,12 +98,26 @@ inline constexpr double kSteadyFraming = 0.9;
 // The median speed of the fly-by demos the flights were tuned on (1.7-5.7 m/s); 3 and 5 m/s
 // flew worse (film/app/README.md, "Per-style rules").
 inline constexpr double kFlyByPace = 4.0;
+// The fly-by line's aim and pace (hold_line, pace_m_s above; film/app/README.md has the tuning).
+inline constexpr double kFlyByPassAt = 0.5;           // of the segment's duration
+inline constexpr double kFlyByMaxMissRatio = 0.2;     // of the distance to the pass point
+inline constexpr double kFlyByMinMiss_m = 4.0;        // the demos' smallest side distance
+inline constexpr double kFlyByReaimUntilS = 2.0;
+inline constexpr double kFlyByMaxReaimRad = 0.2618;   // 15 degrees
+inline constexpr double kFlyByMinPace = 0.5;
 
 // The line a fly-by holds (PlanRules::hold_line), kept by the caller for one segment: unset at the
-// segment's start, set by plan_next_waypoint() at the first waypoint that moves horizontally.
+// segment's start, set by plan_next_waypoint() at the first waypoint that moves horizontally and
+// re-aimed by it until the pass. The caller fills in the two inputs before each call.
 struct HeldLine {
   bool set = false;
-  Vec3 direction{};  // horizontal unit vector
+  Vec3 direction{};        // horizontal unit vector
+  Vec3 first_direction{};  // as fixed at the first moving step, before any re-aiming
+  double miss_m = 0.0;     // signed: > 0 passes with the subject on the line's left
+  // Inputs: the time until the segment's pass (kFlyByPassAt; <= 0 once it is due) and the subject
+  // filter's velocity. Non-finite values count as 0.
+  double pass_in_s = 0.0;
+  Vec3 subject_velocity_m_s{};
 };
 
 // The demo's viewpoint for keep_viewpoint. phi is as in the style file: subject heading -
@@ -97,8 +128,8 @@ struct Viewpoint {
 };
 
 // The next waypoint: plan_waypoint() along the action (or, before the first action, hold the
-// current position), within rules.pace_m_s, then, once there is an action, the held line
-// (rules.hold_line, with `line`), distance keeping (rules.keep_distance), viewpoint keeping
+// current position), within rules.pace_m_s (slower before a held line's pass), then, once there is
+// an action, the held line (rules.hold_line, with `line`), distance keeping (rules.keep_distance), viewpoint keeping
 // (rules.keep_viewpoint), aiming (rules.aim_at_subject), passing over (rules.pass_over) and
 // retreating (rules.retreat_only), then
 // the framing assist: `gain` (config.framing_gain once there is an action, 1 before) of the

@@ -233,11 +233,13 @@ void CameraMotionTask::run(rt::TaskContext& ctx) {
   a.last_gimbal_pitch_rad_ = e.gimbal_pitch_rad;
 
   // The style file's segments, each imitated for its demo duration, from the first frame on.
+  double segment_elapsed_s = 0.0;
   if (a.flight_start_ns_ >= 0 && !o.mission_done) {
     const double elapsed_s = static_cast<double>(ctx.release_ns - a.flight_start_ns_) * 1e-9;
     double end_s = 0.0;
     std::size_t seg = 0;
     for (; seg < a.style_.n_segments; ++seg) {
+      segment_elapsed_s = elapsed_s - end_s;
       end_s += a.style_.segments[seg].duration_s;
       if (elapsed_s < end_s) break;
     }
@@ -290,6 +292,9 @@ void CameraMotionTask::run(rt::TaskContext& ctx) {
       viewpoint.subject_heading_rad = a.orientation_.heading_rad();
       viewpoint.phi_rad = rt::det::atan2(seg.start_orient[0], seg.start_orient[1]);
     }
+    // A held fly-by line is aimed at the subject's place at the segment's pass (shot_planner.hpp).
+    a.held_line_.pass_in_s = kFlyByPassAt * seg.duration_s - segment_elapsed_s;
+    a.held_line_.subject_velocity_m_s = o.subject_velocity_m_s;
     const Waypoint wp = plan_next_waypoint(a.config_, a.planner_, pose, q, a.have_action_ ? &a.action_ : nullptr, rules,
                                            have_viewpoint ? &viewpoint : nullptr, &a.held_line_, visible);
     o.waypoint = wp;

@@ -128,11 +128,16 @@ TEST(SetpointProperty, FAPP021_WaypointIsFiniteForAnyActionAndSubjectCentre) {
     rules.pace_m_s = g.chance(0.5) ? g.wild(g.uni(-2.0, 12.0)) : 0.0;
     const bool seen = g.chance(0.8);
     const Viewpoint vp{g.wild(g.uni(-10, 10)), g.wild(g.uni(-kPi, kPi))};
-    HeldLine line;  // unset, or held along a random horizontal direction
+    HeldLine line;  // unset, or held along a random horizontal direction, with wild aiming inputs
     if (g.chance(0.5)) {
-      const double b = g.uni(-kPi, kPi);
-      line = HeldLine{true, Vec3{std::cos(b), std::sin(b), 0.0}};
+      const double b = g.uni(-kPi, kPi), b0 = b + g.uni(-0.5, 0.5);
+      line.set = true;
+      line.direction = Vec3{std::cos(b), std::sin(b), 0.0};
+      line.first_direction = Vec3{std::cos(b0), std::sin(b0), 0.0};
+      line.miss_m = g.wild(g.uni(-15.0, 15.0));
     }
+    line.pass_in_s = g.chance(0.7) ? g.wild(g.uni(-5.0, 15.0)) : 0.0;
+    line.subject_velocity_m_s = Vec3{g.wild(g.uni(-3, 3)), g.wild(g.uni(-3, 3)), g.wild(g.uni(-1, 1))};
     const Waypoint wp = plan_next_waypoint(config, planner, pose, q, with_action ? &act : nullptr, rules,
                                            g.chance(0.8) ? &vp : nullptr, g.chance(0.8) ? &line : nullptr, seen);
     ASSERT_TRUE(!line.set || (finite(line.direction) && std::fabs(norm(line.direction) - 1.0) < 1e-9)) << "case " << i;
@@ -237,14 +242,15 @@ TEST(SetpointProperty, FAPP038_FlyBySegmentsFlyTheRayWithoutDistanceKeepingButFr
 }
 
 // A fly-by holds its line: the first moving step fixes the horizontal direction, and when the
-// camera has turned (the heading-frame v turns with it) the next steps stay on that line, forwards
-// only, at the ray search's height. No other style holds a line.
+// camera has turned (the heading-frame v turns with it) the next steps stay on that line, a full
+// step forwards (the ray search's height within the step), whatever v says along it. No other style
+// holds a line.
 TEST(SetpointProperty, FAPP042_FlyByHoldsTheLineOfItsFirstStep) {
   PlannerConfig planner{};
   planner.step_s = 0.25;
   static FilmConfig config;
   config = FilmConfig{};
-  const Vec3 q{10.0, 6.0, 1.0};
+  const Vec3 q{20.0, 3.0, 1.0};  // ahead, 3 m off the line: within kFlyByMaxMissRatio, nothing to turn
   const float raw[7] = {0.0f, 0.0f, 0.0f, 1.0f, 0.0f, 0.0f, 0.03f};  // forward, a distance the ray never reaches
   const Action act = sanitize_action(raw);
   const PlanRules fly_by = plan_rules_for(Style::kFlyBy);
@@ -255,29 +261,104 @@ TEST(SetpointProperty, FAPP042_FlyByHoldsTheLineOfItsFirstStep) {
   ASSERT_TRUE(line.set);
   EXPECT_NEAR(line.direction.x, 1.0, 1e-12);
   EXPECT_NEAR(line.direction.y, 0.0, 1e-12);
-  // 30 degrees later the camera looks left; the same forward v would leave the line.
-  const CameraPose turned{Vec3{1.0, 0.0, 5.0}, 0.5236, -0.2};
+  EXPECT_DOUBLE_EQ(line.miss_m, kFlyByMinMiss_m);  // 3 m on the left, widened to the least miss
+  // 30 degrees later the camera looks right; the same forward v would leave the line.
+  const CameraPose turned{Vec3{1.0, 0.0, 5.0}, -0.5236, -0.2};
   const Waypoint free_wp = plan_next_waypoint(config, planner, turned, q, &act, fly_by);
   const Waypoint held = plan_next_waypoint(config, planner, turned, q, &act, fly_by, nullptr, &line);
-  EXPECT_GT(free_wp.position_m.y, 0.1);
+  const double step = kFlyByPace * planner.step_s;
+  EXPECT_LT(free_wp.position_m.y, -0.1);
   EXPECT_DOUBLE_EQ(held.position_m.y, 0.0);
-  EXPECT_NEAR(held.position_m.x - 1.0, (free_wp.position_m.x - 1.0), 1e-12);  // the part along the line
   EXPECT_DOUBLE_EQ(held.position_m.z, free_wp.position_m.z);
+  EXPECT_NEAR(norm(held.position_m - turned.position_m), step, 1e-12);  // the whole step, on the line
+  EXPECT_GT(held.position_m.x - 1.0, 0.9 * step);
   // The framing assist aims from where the held waypoint is: turned towards the subject's bearing
   // from there (outside the dead band), by part of the error.
   const double bearing = std::atan2(q.y - held.position_m.y, q.x - held.position_m.x);
   ASSERT_GT(bearing - turned.yaw_rad, config.framing_dead_band_rad);
   EXPECT_GT(held.yaw_rad, turned.yaw_rad);
   EXPECT_LT(held.yaw_rad, bearing);
-  // A v that points back along the line: no horizontal step.
+  // A v that points back along the line: the fly-by flies on (flights that stopped were read as orbits).
   const float back[7] = {0.0f, 0.0f, 0.0f, -1.0f, 0.0f, 0.0f, 0.03f};
   const Action reverse = sanitize_action(back);
-  const Waypoint stopped = plan_next_waypoint(config, planner, start, q, &reverse, fly_by, nullptr, &line);
-  EXPECT_DOUBLE_EQ(stopped.position_m.x, 0.0);
-  EXPECT_DOUBLE_EQ(stopped.position_m.y, 0.0);
+  const Waypoint on = plan_next_waypoint(config, planner, start, q, &reverse, fly_by, nullptr, &line);
+  EXPECT_GT(on.position_m.x, 0.9 * step);
+  EXPECT_DOUBLE_EQ(on.position_m.y, 0.0);
   for (Style other : {Style::kFlyThrough, Style::kFollow, Style::kOrbiting, Style::kSuperDolly}) {
     EXPECT_FALSE(plan_rules_for(other).hold_line) << to_string(other);
   }
+}
+
+// The held line is aimed where the pass will be: at the subject's predicted place at the pass,
+// missing it by at most kFlyByMaxMissRatio of the distance and at least kFlyByMinMiss_m on the side
+// the network chose; re-aimed until kFlyByReaimUntilS before the pass, within kFlyByMaxReaimRad of
+// its first direction; paced to reach the pass point at the pass time.
+TEST(SetpointProperty, FAPP047_AFlyByLineIsAimedAndPacedForItsPass) {
+  PlannerConfig planner{};
+  planner.step_s = 0.25;
+  static FilmConfig config;
+  config = FilmConfig{};
+  const PlanRules fly_by = plan_rules_for(Style::kFlyBy);
+  const CameraPose start{Vec3{0.0, 0.0, 5.0}, 0.0, -0.2};
+  const float raw[7] = {0.0f, 0.0f, 0.0f, 1.0f, 0.0f, 0.0f, 0.03f};  // straight along x
+  const Action act = sanitize_action(raw);
+  auto left_miss = [](const HeldLine& l, Vec3 r) { return -l.direction.y * r.x + l.direction.x * r.y; };
+
+  // A subject 20 m ahead walking +y at 1 m/s, the pass 10 s away: it will be at (20, 10), which
+  // the network's line would miss by 10 m (0.45 of the distance). The line turns left to miss it by
+  // 0.2 of the 22.4 m, still on the left.
+  HeldLine walking;
+  walking.pass_in_s = 10.0;
+  walking.subject_velocity_m_s = Vec3{0.0, 1.0, 0.0};
+  const Vec3 q{20.0, 0.0, 1.0};
+  plan_next_waypoint(config, planner, start, q, &act, fly_by, nullptr, &walking);
+  ASSERT_TRUE(walking.set);
+  const Vec3 at_pass{20.0, 10.0, 0.0};
+  EXPECT_NEAR(std::fabs(norm(walking.direction) - 1.0), 0.0, 1e-12);
+  EXPECT_NEAR(left_miss(walking, at_pass), kFlyByMaxMissRatio * norm(at_pass), 1e-9);
+  EXPECT_NEAR(walking.miss_m, kFlyByMaxMissRatio * norm(at_pass), 1e-9);
+  EXPECT_GT(walking.direction.y, 0.2);
+  EXPECT_DOUBLE_EQ(walking.first_direction.x, walking.direction.x);
+
+  // Without a velocity the same subject is 0 m off the line: the line stays, with the least miss.
+  HeldLine still;
+  still.pass_in_s = 10.0;
+  plan_next_waypoint(config, planner, start, q, &act, fly_by, nullptr, &still);
+  EXPECT_NEAR(still.direction.x, 1.0, 1e-12);
+  EXPECT_DOUBLE_EQ(still.miss_m, kFlyByMinMiss_m);
+
+  // A subject behind the network's line (a v away from it): the line turns to pass it ahead.
+  HeldLine behind;
+  plan_next_waypoint(config, planner, start, Vec3{-15.0, 2.0, 1.0}, &act, fly_by, nullptr, &behind);
+  EXPECT_LT(behind.direction.x, -0.9);
+  EXPECT_GT(dot(Vec3{-15.0, 2.0, 0.0}, behind.direction), 0.0);
+
+  // Re-aiming: the subject now walks fast to the side; while the pass is more than
+  // kFlyByReaimUntilS away the line turns after it, but by at most kFlyByMaxReaimRad.
+  HeldLine reaimed = still;
+  reaimed.pass_in_s = 8.0;
+  reaimed.subject_velocity_m_s = Vec3{0.0, 3.0, 0.0};
+  plan_next_waypoint(config, planner, start, q, &act, fly_by, nullptr, &reaimed);
+  EXPECT_NEAR(std::atan2(reaimed.direction.y, reaimed.direction.x), kFlyByMaxReaimRad, 1e-9);
+  HeldLine late = still;
+  late.pass_in_s = kFlyByReaimUntilS;
+  late.subject_velocity_m_s = Vec3{0.0, 3.0, 0.0};
+  plan_next_waypoint(config, planner, start, q, &act, fly_by, nullptr, &late);
+  EXPECT_DOUBLE_EQ(late.direction.x, still.direction.x);
+  EXPECT_DOUBLE_EQ(late.direction.y, still.direction.y);
+
+  // Pace: 20 m to the pass point in 10 s is 2 m/s; in 100 s the least pace; once the pass is due,
+  // or its point is behind, the fly-by's pace.
+  auto step_for = [&](double pass_in_s, Vec3 subject) {
+    HeldLine l = still;
+    l.pass_in_s = pass_in_s;
+    return norm(plan_next_waypoint(config, planner, start, subject, &act, fly_by, nullptr, &l).position_m -
+                start.position_m) / planner.step_s;
+  };
+  EXPECT_NEAR(step_for(10.0, q), 2.0, 1e-9);
+  EXPECT_NEAR(step_for(100.0, q), kFlyByMinPace, 1e-9);
+  EXPECT_NEAR(step_for(0.0, q), kFlyByPace, 1e-9);
+  EXPECT_NEAR(step_for(10.0, Vec3{-20.0, 0.0, 1.0}), kFlyByPace, 1e-9);
 }
 
 // A fly-by's step is limited to kFlyByPace; the other styles keep the planner's speed limit.
