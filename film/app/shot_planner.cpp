@@ -38,14 +38,16 @@ void keep_distance(const PlannerConfig& planner, const CameraPose& pose, Vec3 q,
 
 // Viewpoint keeping (shot_planner.hpp): the waypoint turned about the subject towards the bearing
 // subject heading - phi, keeping its horizontal distance and height.
-void keep_viewpoint(const PlannerConfig& planner, const CameraPose& pose, Vec3 q, const Viewpoint& vp, Waypoint& wp) {
+void keep_viewpoint(const PlannerConfig& planner, const CameraPose& pose, Vec3 q, const Viewpoint& vp, double gain,
+                    Waypoint& wp) {
   if (!finite(vp.subject_heading_rad) || !finite(vp.phi_rad)) return;
+  if (!(gain > 0.0 && gain <= 1.0)) return;
   const Vec3 r{wp.position_m.x - q.x, wp.position_m.y - q.y, 0.0};
   const double h = horizontal_norm(r);
   if (!(h > 0.5) || !finite(h)) return;  // over the subject: no bearing to turn
   const double bearing = rt::det::atan2(r.y, r.x);
   const double error = rt::det::wrap_pi(vp.subject_heading_rad - vp.phi_rad - bearing);
-  const double b = bearing + kViewpointGain * error;
+  const double b = bearing + gain * error;
   move_within_step(planner, pose, Vec3{q.x + h * rt::det::cos(b), q.y + h * rt::det::sin(b), wp.position_m.z}, wp);
 }
 
@@ -216,7 +218,7 @@ Waypoint plan_next_waypoint(const FilmConfig& config, const PlannerConfig& plann
   if (!finite(q)) return wp;
   if (action != nullptr && rules.hold_line && line != nullptr) hold_line(pose, q, paced.max_speed_m_s * paced.step_s, *line, wp);
   if (action != nullptr && rules.keep_distance) keep_distance(planner, pose, q, wp);
-  if (action != nullptr && rules.keep_viewpoint && viewpoint != nullptr) keep_viewpoint(planner, pose, q, *viewpoint, wp);
+  if (action != nullptr && rules.keep_viewpoint && viewpoint != nullptr) keep_viewpoint(planner, pose, q, *viewpoint, rules.viewpoint_gain, wp);
   if (action != nullptr && rules.aim_at_subject) aim_at_subject(planner, pose, q, wp);
   if (action != nullptr && rules.pass_over) pass_over(config, planner, pose, q, wp);
   if (action != nullptr && rules.retreat_only) retreat_only(pose, wp);
@@ -263,7 +265,10 @@ PlanRules plan_rules_for(Style style) {
     r.pace_m_s = kFlyByPace;
   }
   if (style == Style::kFollow || style == Style::kSuperDolly) r.keep_viewpoint = true;
-  if (style == Style::kSuperDolly) r.retreat_only = true;
+  if (style == Style::kSuperDolly) {
+    r.retreat_only = true;
+    r.viewpoint_gain = kSuperDollyViewpointGain;
+  }
   if (style == Style::kOrbiting) r.steady_distance = true;
   return r;
 }

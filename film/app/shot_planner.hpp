@@ -29,8 +29,11 @@ Action sanitize_action(const float next[7]);
 //    relative to the subject's heading (behind it, ahead of it), and the demo says which side
 //    (style file start_orient). When the subject turns, the network's v (heading frame, pointing at
 //    the subject) follows it round a pursuit curve and ends up beside it; this turns the waypoint
-//    about the subject towards the demo's viewpoint, kViewpointGain of the angle per waypoint, at
-//    the waypoint's horizontal distance and height.
+//    about the subject towards the demo's viewpoint, viewpoint_gain of the angle per waypoint, at
+//    the waypoint's horizontal distance and height. A super-dolly turns faster
+//    (kSuperDollyViewpointGain): ahead of a subject that turns, at kViewpointGain it lagged so far
+//    that the subject faced the camera in only 74 % of the frames of two flights (the style wants
+//    80 %); a follow at 0.4-0.6 moved one flight of 20 either way.
 //  - aim_at_subject (fly-through): the camera does not turn, and the network's v in that fixed
 //    frame hardly steers towards where a walking subject will be (flights passed it 3-8 m to the
 //    side). While the subject is ahead, the waypoint moves sideways by kAimGain of the subject's
@@ -80,6 +83,7 @@ struct PlanRules {
   bool framing_assist = true;
   bool keep_distance = true;
   bool keep_viewpoint = false;
+  double viewpoint_gain = 0.25;  // kViewpointGain; [0, 1], anything else counts as 0
   bool aim_at_subject = false;
   bool steady_distance = false;
   bool pass_over = false;
@@ -89,6 +93,7 @@ struct PlanRules {
   double pace_m_s = 0.0;
 };
 inline constexpr double kViewpointGain = 0.25;
+inline constexpr double kSuperDollyViewpointGain = 0.6;
 inline constexpr double kAimGain = 0.3;
 // Outside the supervisor's keep-out (SafetyLimits: 3 m, 2 m above the head) with a margin, so that
 // the planner, not the supervisor, decides the pass.

@@ -120,6 +120,7 @@ TEST(SetpointProperty, FAPP021_WaypointIsFiniteForAnyActionAndSubjectCentre) {
     rules.framing_assist = g.chance(0.7);
     rules.keep_distance = g.chance(0.7);
     rules.keep_viewpoint = g.chance(0.5);
+    rules.viewpoint_gain = g.chance(0.8) ? g.uni(0.0, 1.0) : g.wild(g.uni(-2.0, 3.0));
     rules.aim_at_subject = g.chance(0.3);
     rules.pass_over = g.chance(0.3);
     rules.retreat_only = g.chance(0.3);
@@ -512,12 +513,24 @@ TEST(SetpointProperty, FAPP039_FollowAndSuperDollyTurnTowardsTheDemosViewpoint) 
     const double before = std::atan2(pose.position_m.y - q.y, pose.position_m.x - q.x);  // -pi/2
     const double after = std::atan2(wp.position_m.y - q.y, wp.position_m.x - q.x);
     EXPECT_LT(after, before - 0.1) << to_string(style);  // turned towards the west (-pi), clockwise seen from above
-    EXPECT_NEAR(std::hypot(wp.position_m.x - q.x, wp.position_m.y - q.y), 8.0, 1e-9) << to_string(style);
+    // A turn longer than the step limit goes as far along the chord as the limit allows.
+    EXPECT_LE(std::hypot(wp.position_m.x - q.x, wp.position_m.y - q.y), 8.0 + 1e-9) << to_string(style);
     EXPECT_DOUBLE_EQ(wp.position_m.z, 4.0);
     EXPECT_LE(norm(wp.position_m - pose.position_m), planner.max_speed_m_s * planner.step_s + 1e-9);
     const Waypoint none = plan_next_waypoint(config, planner, pose, q, &act, rules, nullptr);
     EXPECT_DOUBLE_EQ(none.position_m.x, pose.position_m.x) << to_string(style);
+    // Within the step limit, the turn is the style's gain of the angle: 0.3 rad to go here.
+    const Viewpoint near_behind{0.0, kPi / 2 + 0.3};
+    const Waypoint small = plan_next_waypoint(config, planner, pose, q, &act, rules, &near_behind);
+    EXPECT_NEAR(std::atan2(small.position_m.y - q.y, small.position_m.x - q.x), before - rules.viewpoint_gain * 0.3, 1e-9)
+        << to_string(style);
+    EXPECT_NEAR(std::hypot(small.position_m.x - q.x, small.position_m.y - q.y), 8.0, 1e-9) << to_string(style);
+    rules.viewpoint_gain = std::numeric_limits<double>::quiet_NaN();  // not a gain: no turn
+    EXPECT_DOUBLE_EQ(plan_next_waypoint(config, planner, pose, q, &act, rules, &near_behind).position_m.x,
+                     pose.position_m.x) << to_string(style);
   }
+  EXPECT_DOUBLE_EQ(plan_rules_for(Style::kFollow).viewpoint_gain, kViewpointGain);
+  EXPECT_DOUBLE_EQ(plan_rules_for(Style::kSuperDolly).viewpoint_gain, kSuperDollyViewpointGain);
   for (Style style : {Style::kFlyBy, Style::kFlyThrough, Style::kOrbiting}) {
     PlanRules rules = plan_rules_for(style);
     EXPECT_FALSE(rules.keep_viewpoint) << to_string(style);
