@@ -216,9 +216,11 @@ Waypoint plan_next_waypoint(const FilmConfig& config, const PlannerConfig& plann
     wp.moved = false;
   }
   if (!finite(q)) return wp;
-  if (action != nullptr && rules.hold_line && line != nullptr) hold_line(pose, q, paced.max_speed_m_s * paced.step_s, *line, wp);
+  if (action != nullptr && rules.hold_line && line != nullptr)
+    hold_line(pose, q, paced.max_speed_m_s * paced.step_s, *line, wp);
   if (action != nullptr && rules.keep_distance) keep_distance(planner, pose, q, wp);
-  if (action != nullptr && rules.keep_viewpoint && viewpoint != nullptr) keep_viewpoint(planner, pose, q, *viewpoint, rules.viewpoint_gain, wp);
+  if (action != nullptr && rules.keep_viewpoint && viewpoint != nullptr)
+    keep_viewpoint(planner, pose, q, *viewpoint, rules.viewpoint_gain, wp);
   if (action != nullptr && rules.aim_at_subject) aim_at_subject(planner, pose, q, wp);
   if (action != nullptr && rules.pass_over) pass_over(config, planner, pose, q, wp);
   if (action != nullptr && rules.retreat_only) retreat_only(pose, wp);

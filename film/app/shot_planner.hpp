@@ -79,11 +79,13 @@ Action sanitize_action(const float next[7]);
 //    safety supervisor's hover lets that turn through (film/safety). Without it, a camera that lost
 //    a subject at a fast pass hovered looking away until the shot ended. A fly-through's camera
 //    does not turn, and its subject is behind it after the pass by design.
+inline constexpr double kViewpointGain = 0.25;
+inline constexpr double kSuperDollyViewpointGain = 0.6;
 struct PlanRules {
   bool framing_assist = true;
   bool keep_distance = true;
   bool keep_viewpoint = false;
-  double viewpoint_gain = 0.25;  // kViewpointGain; [0, 1], anything else counts as 0
+  double viewpoint_gain = kViewpointGain;  // [0, 1]; anything else counts as 0
   bool aim_at_subject = false;
   bool steady_distance = false;
   bool pass_over = false;
@@ -92,8 +94,6 @@ struct PlanRules {
   bool reacquire = true;
   double pace_m_s = 0.0;
 };
-inline constexpr double kViewpointGain = 0.25;
-inline constexpr double kSuperDollyViewpointGain = 0.6;
 inline constexpr double kAimGain = 0.3;
 // Outside the supervisor's keep-out (SafetyLimits: 3 m, 2 m above the head) with a margin, so that
 // the planner, not the supervisor, decides the pass.
@@ -134,9 +134,9 @@ struct Viewpoint {
 
 // The next waypoint: plan_waypoint() along the action (or, before the first action, hold the
 // current position), within rules.pace_m_s (slower before a held line's pass), then, once there is
-// an action, the held line (rules.hold_line, with `line`), distance keeping (rules.keep_distance), viewpoint keeping
-// (rules.keep_viewpoint), aiming (rules.aim_at_subject), passing over (rules.pass_over) and
-// retreating (rules.retreat_only), then
+// an action, the held line (rules.hold_line, with `line`), distance keeping (rules.keep_distance),
+// viewpoint keeping (rules.keep_viewpoint), aiming (rules.aim_at_subject), passing over
+// (rules.pass_over) and retreating (rules.retreat_only), then
 // the framing assist: `gain` (config.framing_gain once there is an action, 1 before) of the
 // subject's bearing and elevation error beyond the dead band is corrected; before the first action it always runs, with
 // rules.framing_assist false it does not once there is an action. A subject that is not seen

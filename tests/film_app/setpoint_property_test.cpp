@@ -522,8 +522,8 @@ TEST(SetpointProperty, FAPP039_FollowAndSuperDollyTurnTowardsTheDemosViewpoint) 
     // Within the step limit, the turn is the style's gain of the angle: 0.3 rad to go here.
     const Viewpoint near_behind{0.0, kPi / 2 + 0.3};
     const Waypoint small = plan_next_waypoint(config, planner, pose, q, &act, rules, &near_behind);
-    EXPECT_NEAR(std::atan2(small.position_m.y - q.y, small.position_m.x - q.x), before - rules.viewpoint_gain * 0.3, 1e-9)
-        << to_string(style);
+    const double turned_to = std::atan2(small.position_m.y - q.y, small.position_m.x - q.x);
+    EXPECT_NEAR(turned_to, before - rules.viewpoint_gain * 0.3, 1e-9) << to_string(style);
     EXPECT_NEAR(std::hypot(small.position_m.x - q.x, small.position_m.y - q.y), 8.0, 1e-9) << to_string(style);
     rules.viewpoint_gain = std::numeric_limits<double>::quiet_NaN();  // not a gain: no turn
     EXPECT_DOUBLE_EQ(plan_next_waypoint(config, planner, pose, q, &act, rules, &near_behind).position_m.x,
