@@ -179,8 +179,7 @@ double pace_to_pass(const CameraPose& pose, Vec3 q, const HeldLine& line, double
   if (!line.set || !(finite(line.pass_in_s) && line.pass_in_s > 0.0)) return pace;
   const double along = dot(offset_at_pass(pose, q, line), line.direction);
   if (!(along > 0.0) || !finite(along)) return pace;
-  const double v = along / line.pass_in_s;
-  return v < kFlyByMinPace ? (kFlyByMinPace < pace ? kFlyByMinPace : pace) : (v < pace ? v : pace);
+  return std::fmin(std::fmax(along / line.pass_in_s, kFlyByMinPace), pace);
 }
 
 }  // namespace
