@@ -79,6 +79,7 @@ void FilmApp::start_segment(std::size_t segment) {
   if (segment >= style_.n_segments) return;
   vision_.segment = static_cast<std::uint8_t>(segment);
   held_line_ = {};
+  held_orbit_ = {};
   live_count_ = 0;
   const StyleSegment& s = style_.segments[segment];
   if (s.has_initial_action) {
@@ -145,6 +146,7 @@ void FilmApp::reset_state() {
   action_ = {};
   have_action_ = false;
   held_line_ = {};
+  held_orbit_ = {};
   last_gimbal_pitch_rad_ = 0.0;
   flight_start_ns_ = -1;
   health_link_ = {};

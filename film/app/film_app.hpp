@@ -358,6 +358,7 @@ class FilmApp final : public rt::App {
   Action action_{};
   bool have_action_ = false;
   HeldLine held_line_{};  // the segment's fly-by line (PlanRules::hold_line), unset at each segment start
+  HeldOrbit held_orbit_{};  // the segment's orbit (PlanRules::hold_orbit), unset at each segment start
   double last_gimbal_pitch_rad_ = 0.0;
   rt::TimeNs flight_start_ns_ = -1;   // the first frame with the subject: the shot's clock starts
   // health group

@@ -182,6 +182,33 @@ double pace_to_pass(const CameraPose& pose, Vec3 q, const HeldLine& line, double
   return std::fmin(std::fmax(along / line.pass_in_s, kFlyByMinPace), pace);
 }
 
+// The held orbit (shot_planner.hpp, hold_orbit): fixed at the first step that moves horizontally,
+// with the radius the network's s asks for (the ray search's distance at the waypoint's height; the
+// drone's own distance where that distance is below the waypoint's height over the subject), the
+// sense of the network's step round the subject, and the rate; every later step goes round the
+// subject's predicted centre by rate * step_s from the drone's bearing, at the held radius and height.
+void hold_orbit(const PlannerConfig& planner, const CameraPose& pose, Vec3 q, HeldOrbit& orbit, Waypoint& wp) {
+  const Vec3 r{pose.position_m.x - q.x, pose.position_m.y - q.y, 0.0};
+  const double h = horizontal_norm(r);
+  if (!(h > 0.5) || !finite(h)) return;  // over the subject: no bearing to go round
+  if (!orbit.set) {
+    const Vec3 step{wp.position_m.x - pose.position_m.x, wp.position_m.y - pose.position_m.y, 0.0};
+    if (!(horizontal_norm(step) > kMinLineStep_m) || !finite(wp.position_m.z)) return;
+    const double dz = wp.position_m.z - q.z;
+    const double d = wp.target_distance_m;
+    const double radius = finite(d) && finite(dz) && d * d > dz * dz ? std::sqrt(d * d - dz * dz) : h;
+    orbit.radius_m = clamp(radius, kOrbitMinRadius_m, kOrbitMaxRadius_m);
+    orbit.height_m = wp.position_m.z;
+    orbit.sense = r.x * step.y - r.y * step.x < 0.0 ? -1.0 : 1.0;
+    const double sweep = finite(orbit.segment_s) && orbit.segment_s > 0.0 ? kOrbitMinSweepRad / orbit.segment_s : 0.0;
+    orbit.rate_rad_s = std::fmin(std::fmax(kOrbitRate, sweep), kOrbitMaxSpeed / orbit.radius_m);
+    orbit.set = true;
+  }
+  const double b = rt::det::atan2(r.y, r.x) + orbit.sense * orbit.rate_rad_s * planner.step_s;
+  const Vec3 on_circle{q.x + orbit.radius_m * rt::det::cos(b), q.y + orbit.radius_m * rt::det::sin(b), orbit.height_m};
+  move_within_step(planner, pose, on_circle, wp);
+}
+
 }  // namespace
 
 Action sanitize_action(const float next[7]) {
@@ -201,7 +228,7 @@ Action sanitize_action(const float next[7]) {
 
 Waypoint plan_next_waypoint(const FilmConfig& config, const PlannerConfig& planner, const CameraPose& pose, Vec3 q,
                             const Action* action, PlanRules rules, const Viewpoint* viewpoint, HeldLine* line,
-                            bool subject_seen) {
+                            bool subject_seen, HeldOrbit* orbit) {
   // Not seen: hold and look where the subject should be (rules.reacquire), as before the first action.
   if (!subject_seen && rules.reacquire) action = nullptr;
   PlannerConfig paced = planner;
@@ -217,6 +244,7 @@ Waypoint plan_next_waypoint(const FilmConfig& config, const PlannerConfig& plann
   if (!finite(q)) return wp;
   if (action != nullptr && rules.hold_line && line != nullptr)
     hold_line(pose, q, paced.max_speed_m_s * paced.step_s, *line, wp);
+  if (action != nullptr && rules.hold_orbit && orbit != nullptr) hold_orbit(planner, pose, q, *orbit, wp);
   if (action != nullptr && rules.keep_distance) keep_distance(planner, pose, q, wp);
   if (action != nullptr && rules.keep_viewpoint && viewpoint != nullptr)
     keep_viewpoint(planner, pose, q, *viewpoint, rules.viewpoint_gain, wp);
@@ -270,7 +298,11 @@ PlanRules plan_rules_for(Style style) {
     r.retreat_only = true;
     r.viewpoint_gain = kSuperDollyViewpointGain;
   }
-  if (style == Style::kOrbiting) r.steady_distance = true;
+  if (style == Style::kOrbiting) {
+    r.steady_distance = true;
+    r.hold_orbit = true;
+    r.keep_distance = false;
+  }
   return r;
 }
 

@@ -45,6 +45,15 @@ Action sanitize_action(const float next[7]);
 //  - steady_distance (orbiting): an orbit keeps one distance, but the network's s wandered over
 //    the demo's whole framing range and the drone followed it in and out by more than a quarter
 //    of the distance; within_demo_framing() then holds s within kSteadyFraming of the median.
+//  - hold_orbit (orbiting, instead of keep_distance): an orbit is a circle round the subject at one
+//    radius, but the ray search along the network's v, with distance keeping, swung the drone in
+//    and out (one flight from 9 to 14.4 to 5.9 m in 6 s, at up to 7.3 m/s) and, where the subject
+//    turned with the drone, hardly swept round it (read as super-dolly, follow or fly-through). The
+//    circle (HeldOrbit) is fixed at the segment's first moving waypoint: the radius for the
+//    network's s there (after steady_distance), within [kOrbitMinRadius_m, kOrbitMaxRadius_m], the
+//    waypoint's height, and the sense (clockwise or not) of the network's step round the subject;
+//    every later waypoint goes round the subject's predicted centre at kOrbitRate (the demos' 0.1-
+//    0.35 rad/s), at least kOrbitMinSweepRad in the segment, at most kOrbitMaxSpeed round the circle.
 //  - hold_line (fly-by): a fly-by is a straight line, but the network's v is in the heading frame,
 //    and the heading turns with the camera that follows the subject, so the path bent into a
 //    pursuit curve round it. The line's horizontal direction is fixed at the segment's first
@@ -91,6 +100,7 @@ struct PlanRules {
   bool pass_over = false;
   bool hold_line = false;
   bool retreat_only = false;
+  bool hold_orbit = false;
   bool reacquire = true;
   double pace_m_s = 0.0;
 };
@@ -125,6 +135,25 @@ struct HeldLine {
   Vec3 subject_velocity_m_s{};
 };
 
+// The circle an orbit holds (PlanRules::hold_orbit), kept by the caller for one segment like HeldLine:
+// unset at the segment's start, set by plan_next_waypoint() at the first waypoint that moves.
+struct HeldOrbit {
+  bool set = false;
+  double radius_m = 0.0;   // horizontal, about the subject
+  double height_m = 0.0;   // the waypoint's height
+  double sense = 1.0;      // +1 counter-clockwise seen from above, -1 clockwise
+  double rate_rad_s = 0.0;
+  // Input: the segment's duration (the circle sweeps at least kOrbitMinSweepRad in it). Non-finite
+  // or <= 0 counts as no minimum.
+  double segment_s = 0.0;
+};
+// The orbit's rate and its limits (hold_orbit above; film/app/README.md has the tuning).
+inline constexpr double kOrbitRate = 0.3;           // rad/s
+inline constexpr double kOrbitMinSweepRad = 1.92;   // 110 degrees in a segment
+inline constexpr double kOrbitMaxSpeed = 5.0;       // m/s round the circle
+inline constexpr double kOrbitMinRadius_m = 4.0;    // outside the supervisor's 3 m keep-out
+inline constexpr double kOrbitMaxRadius_m = 100.0;  // the geofence's radius
+
 // The demo's viewpoint for keep_viewpoint. phi is as in the style file: subject heading -
 // bearing(subject -> camera); 0 is seen from the front.
 struct Viewpoint {
@@ -134,7 +163,8 @@ struct Viewpoint {
 
 // The next waypoint: plan_waypoint() along the action (or, before the first action, hold the
 // current position), within rules.pace_m_s (slower before a held line's pass), then, once there is
-// an action, the held line (rules.hold_line, with `line`), distance keeping (rules.keep_distance),
+// an action, the held line (rules.hold_line, with `line`), the held orbit (rules.hold_orbit, with
+// `orbit`), distance keeping (rules.keep_distance),
 // viewpoint keeping (rules.keep_viewpoint), aiming (rules.aim_at_subject), passing over
 // (rules.pass_over) and retreating (rules.retreat_only), then
 // the framing assist: `gain` (config.framing_gain once there is an action, 1 before) of the
@@ -143,10 +173,11 @@ struct Viewpoint {
 // this frame (`subject_seen` false) with rules.reacquire is planned for as before the first action.
 // `subject_centre_m` is the predicted centre of the subject at the waypoint's due time.
 // `viewpoint` (with rules.keep_viewpoint, once there is an action) is null when the subject's
-// heading or the demo's viewpoint is unknown; `line` null means no line is held.
+// heading or the demo's viewpoint is unknown; `line` (`orbit`) null means no line (circle) is held.
 Waypoint plan_next_waypoint(const FilmConfig& config, const PlannerConfig& planner, const CameraPose& pose,
                             Vec3 subject_centre_m, const Action* action, PlanRules rules = {},
-                            const Viewpoint* viewpoint = nullptr, HeldLine* line = nullptr, bool subject_seen = true);
+                            const Viewpoint* viewpoint = nullptr, HeldLine* line = nullptr, bool subject_seen = true,
+                            HeldOrbit* orbit = nullptr);
 
 // The on-screen height the planner flies for the network's s: within the range the demo's subject
 // took (style file framing_range, 10th..90th percentile, widened by 15 %), or within 15 % of its

@@ -295,8 +295,10 @@ void CameraMotionTask::run(rt::TaskContext& ctx) {
     // A held fly-by line is aimed at the subject's place at the segment's pass (shot_planner.hpp).
     a.held_line_.pass_in_s = kFlyByPassAt * seg.duration_s - segment_elapsed_s;
     a.held_line_.subject_velocity_m_s = o.subject_velocity_m_s;
-    const Waypoint wp = plan_next_waypoint(a.config_, a.planner_, pose, q, a.have_action_ ? &a.action_ : nullptr, rules,
-                                           have_viewpoint ? &viewpoint : nullptr, &a.held_line_, visible);
+    a.held_orbit_.segment_s = seg.duration_s;  // a held orbit sweeps at least kOrbitMinSweepRad in it
+    const Waypoint wp =
+        plan_next_waypoint(a.config_, a.planner_, pose, q, a.have_action_ ? &a.action_ : nullptr, rules,
+                           have_viewpoint ? &viewpoint : nullptr, &a.held_line_, visible, &a.held_orbit_);
     o.waypoint = wp;
     o.have_waypoint = true;
     o.action = a.have_action_ ? a.action_ : Action{};

@@ -125,6 +125,7 @@ TEST(SetpointProperty, FAPP021_WaypointIsFiniteForAnyActionAndSubjectCentre) {
     rules.pass_over = g.chance(0.3);
     rules.retreat_only = g.chance(0.3);
     rules.hold_line = g.chance(0.5);
+    rules.hold_orbit = g.chance(0.5);
     rules.reacquire = g.chance(0.7);
     rules.pace_m_s = g.chance(0.5) ? g.wild(g.uni(-2.0, 12.0)) : 0.0;
     const bool seen = g.chance(0.8);
@@ -139,9 +140,25 @@ TEST(SetpointProperty, FAPP021_WaypointIsFiniteForAnyActionAndSubjectCentre) {
     }
     line.pass_in_s = g.chance(0.7) ? g.wild(g.uni(-5.0, 15.0)) : 0.0;
     line.subject_velocity_m_s = Vec3{g.wild(g.uni(-3, 3)), g.wild(g.uni(-3, 3)), g.wild(g.uni(-1, 1))};
+    HeldOrbit orbit;  // unset, or a random circle (radius, height, rate: sometimes wild)
+    if (g.chance(0.5)) {
+      orbit.set = true;
+      orbit.radius_m = g.wild(g.uni(0.0, 120.0));
+      orbit.height_m = g.wild(g.uni(-5.0, 80.0));
+      orbit.sense = g.chance(0.5) ? 1.0 : -1.0;
+      orbit.rate_rad_s = g.wild(g.uni(-1.0, 2.0));
+    }
+    orbit.segment_s = g.chance(0.7) ? g.wild(g.uni(-5.0, 40.0)) : 0.0;
+    const bool was_set = orbit.set;
     const Waypoint wp = plan_next_waypoint(config, planner, pose, q, with_action ? &act : nullptr, rules,
-                                           g.chance(0.8) ? &vp : nullptr, g.chance(0.8) ? &line : nullptr, seen);
+                                           g.chance(0.8) ? &vp : nullptr, g.chance(0.8) ? &line : nullptr, seen,
+                                           g.chance(0.8) ? &orbit : nullptr);
     ASSERT_TRUE(!line.set || (finite(line.direction) && std::fabs(norm(line.direction) - 1.0) < 1e-9)) << "case " << i;
+    // A circle fixed here has a finite radius within its limits, a finite height and rate.
+    ASSERT_TRUE(was_set || !orbit.set ||
+                (orbit.radius_m >= kOrbitMinRadius_m && orbit.radius_m <= kOrbitMaxRadius_m && fin(orbit.height_m) &&
+                 fin(orbit.rate_rad_s) && orbit.rate_rad_s > 0.0 && std::fabs(orbit.sense) == 1.0))
+        << "case " << i;
     ASSERT_TRUE(finite(wp.position_m) && fin(wp.yaw_rad) && fin(wp.gimbal_pitch_rad)) << "case " << i;
     ASSERT_LE(std::fabs(wp.yaw_rad), kPi + 1e-12) << "case " << i;
     ASSERT_GE(wp.gimbal_pitch_rad, planner.min_gimbal_pitch_rad) << "case " << i;
@@ -208,12 +225,19 @@ TEST(SetpointProperty, FAPP037_FlyThroughSegmentsFlyOnAlongTheRayWithoutDistance
   EXPECT_DOUBLE_EQ(flown.position_m.x, planner.max_speed_m_s * planner.step_s);  // the whole step, along v
   EXPECT_DOUBLE_EQ(flown.position_m.y, 0.0);
   EXPECT_DOUBLE_EQ(flown.position_m.z, 5.0);
-  for (Style other : {Style::kFollow, Style::kOrbiting, Style::kSuperDolly}) {
+  for (Style other : {Style::kFollow, Style::kSuperDolly}) {
     const PlanRules rules = plan_rules_for(other);
     EXPECT_TRUE(rules.keep_distance && rules.framing_assist) << to_string(other);
     const Waypoint kept = plan_next_waypoint(config, planner, pose, q, &act, rules);
     EXPECT_LT(kept.position_m.x, flown.position_m.x - 1.0) << to_string(other);
   }
+  // An orbit holds its circle instead (FAPP-048): its first step fixes the radius short of the subject.
+  const PlanRules orbit = plan_rules_for(Style::kOrbiting);
+  EXPECT_TRUE(orbit.hold_orbit && !orbit.keep_distance && orbit.framing_assist);
+  HeldOrbit circle;
+  const Waypoint round = plan_next_waypoint(config, planner, pose, q, &act, orbit, nullptr, nullptr, true, &circle);
+  ASSERT_TRUE(circle.set);
+  EXPECT_LT(round.position_m.x, flown.position_m.x - 1.0);
 }
 
 // A fly-by is a straight line past the subject: no distance keeping (it bent the line into an arc
@@ -722,6 +746,96 @@ TEST(SetpointProperty, FAPP040_FlyThroughAimsAtTheSubjectWhileItIsAhead) {
   }
   for (Style other : {Style::kFlyBy, Style::kFollow, Style::kOrbiting, Style::kSuperDolly}) {
     EXPECT_FALSE(plan_rules_for(other).aim_at_subject) << to_string(other);
+  }
+}
+
+// An orbit holds a circle round the subject: the first moving step fixes the radius the network's s
+// asks for (at the waypoint's height), the height, the sense of the step round the subject and the
+// rate; later steps go round the subject's predicted centre by rate x step at that radius, whatever v
+// says, and follow the subject when it walks. The rate is kOrbitRate, at least kOrbitMinSweepRad in
+// the segment, at most kOrbitMaxSpeed round the circle; the radius is kept within its limits. No
+// other style holds a circle.
+TEST(SetpointProperty, FAPP048_AnOrbitHoldsACircleRoundTheSubject) {
+  PlannerConfig planner{};
+  planner.step_s = 0.5;
+  static FilmConfig config;
+  config = FilmConfig{};
+  const PlanRules orbit = plan_rules_for(Style::kOrbiting);
+  ASSERT_TRUE(orbit.hold_orbit);
+  const Vec3 q{0.0, 0.0, 1.0};  // the subject's centre
+  // 10 m east of the subject, 4 m up, looking at it; the network steps sideways, north (counter-
+  // clockwise seen from above), and asks for the subject at 0.1 of the image.
+  const CameraPose start{Vec3{10.0, 0.0, 5.0}, 3.14159265358979, -0.3};
+  const float raw[7] = {0.0f, 0.0f, 0.0f, 0.0f, -1.0f, 0.0f, 0.1f};  // v to the camera's right: north
+  const Action act = sanitize_action(raw);
+  HeldOrbit circle;
+  circle.segment_s = 20.0;
+  const Waypoint first = plan_next_waypoint(config, planner, start, q, &act, orbit, nullptr, nullptr, true, &circle);
+  ASSERT_TRUE(circle.set);
+  const double dz = first.position_m.z - q.z;
+  EXPECT_NEAR(circle.radius_m, std::sqrt(first.target_distance_m * first.target_distance_m - dz * dz), 1e-9);
+  EXPECT_DOUBLE_EQ(circle.sense, 1.0);
+  EXPECT_DOUBLE_EQ(circle.rate_rad_s, std::fmin(kOrbitRate, kOrbitMaxSpeed / circle.radius_m));
+  // The waypoint: on the circle, kOrbitRate x step round from the drone's bearing (0), within the step.
+  const double b = circle.rate_rad_s * planner.step_s;
+  const Vec3 on{circle.radius_m * std::cos(b), circle.radius_m * std::sin(b), circle.height_m};
+  const double room = planner.max_speed_m_s * planner.step_s;
+  if (norm(on - start.position_m) <= room) {
+    EXPECT_NEAR(norm(first.position_m - on), 0.0, 1e-9);
+  } else {
+    EXPECT_NEAR(norm(first.position_m - start.position_m), room, 1e-9);
+  }
+  // On the circle, with v now pointing straight at the subject: the next step goes on round it, not in.
+  const HeldOrbit held = circle;
+  const CameraPose there{Vec3{circle.radius_m, 0.0, circle.height_m + 1.0}, 3.14159265358979, -0.3};  // 1 m up
+  const float in[7] = {0.0f, 0.0f, 0.0f, 1.0f, 0.0f, 0.0f, 0.5f};
+  const Action towards = sanitize_action(in);
+  const Waypoint next = plan_next_waypoint(config, planner, there, q, &towards, orbit, nullptr, nullptr, true, &circle);
+  EXPECT_DOUBLE_EQ(circle.radius_m, held.radius_m);  // fixed once
+  EXPECT_NEAR(std::hypot(next.position_m.x - q.x, next.position_m.y - q.y), circle.radius_m, 1e-9);
+  EXPECT_NEAR(std::atan2(next.position_m.y, next.position_m.x), b, 1e-9);
+  EXPECT_DOUBLE_EQ(next.position_m.z, circle.height_m);  // back to the held height
+  // The subject walks 3 m north: the circle goes with it.
+  const Vec3 walked{0.0, 3.0, 1.0};
+  const Waypoint along =
+      plan_next_waypoint(config, planner, there, walked, &towards, orbit, nullptr, nullptr, true, &circle);
+  EXPECT_NEAR(std::hypot(along.position_m.x - walked.x, along.position_m.y - walked.y), circle.radius_m, 1e-9);
+  // A step to the other side (south) fixes the clockwise sense.
+  const float south[7] = {0.0f, 0.0f, 0.0f, 0.0f, 1.0f, 0.0f, 0.1f};
+  const Action cw = sanitize_action(south);
+  HeldOrbit other;
+  plan_next_waypoint(config, planner, start, q, &cw, orbit, nullptr, nullptr, true, &other);
+  EXPECT_DOUBLE_EQ(other.sense, -1.0);
+  // A short segment sweeps at least kOrbitMinSweepRad; a far subject is gone round at kOrbitMaxSpeed.
+  HeldOrbit short_one;
+  short_one.segment_s = 4.0;
+  plan_next_waypoint(config, planner, start, q, &act, orbit, nullptr, nullptr, true, &short_one);
+  EXPECT_DOUBLE_EQ(short_one.rate_rad_s, std::fmin(kOrbitMinSweepRad / 4.0, kOrbitMaxSpeed / short_one.radius_m));
+  EXPECT_GT(short_one.rate_rad_s, kOrbitRate);
+  const float tiny[7] = {0.0f, 0.0f, 0.0f, 0.0f, -1.0f, 0.0f, 0.03f};  // a small subject: a wide circle
+  const Action wide = sanitize_action(tiny);
+  HeldOrbit far;
+  plan_next_waypoint(config, planner, CameraPose{Vec3{40.0, 0.0, 5.0}, 3.14159265358979, -0.1}, q, &wide, orbit,
+                     nullptr, nullptr, true, &far);
+  ASSERT_TRUE(far.set);
+  EXPECT_NEAR(far.rate_rad_s * far.radius_m, kOrbitMaxSpeed, 1e-9);
+  // A subject wanted larger than the keep-out allows: the radius stops at kOrbitMinRadius_m.
+  const float huge[7] = {0.0f, 0.0f, 0.0f, 0.7f, -0.7f, 0.0f, 0.9f};  // in and round
+  const Action close = sanitize_action(huge);
+  HeldOrbit near;
+  plan_next_waypoint(config, planner, CameraPose{Vec3{5.0, 0.0, 2.0}, 3.14159265358979, -0.1}, q, &close, orbit,
+                     nullptr, nullptr, true, &near);
+  ASSERT_TRUE(near.set);
+  EXPECT_DOUBLE_EQ(near.radius_m, kOrbitMinRadius_m);
+  // Before the first action, and without a circle to keep, nothing is fixed; no other style holds one.
+  HeldOrbit unset;
+  plan_next_waypoint(config, planner, start, q, nullptr, orbit, nullptr, nullptr, true, &unset);
+  EXPECT_FALSE(unset.set);
+  for (Style style : {Style::kFlyBy, Style::kFlyThrough, Style::kFollow, Style::kSuperDolly}) {
+    EXPECT_FALSE(plan_rules_for(style).hold_orbit) << to_string(style);
+    HeldOrbit none;
+    plan_next_waypoint(config, planner, start, q, &act, plan_rules_for(style), nullptr, nullptr, true, &none);
+    EXPECT_FALSE(none.set) << to_string(style);
   }
 }
 
