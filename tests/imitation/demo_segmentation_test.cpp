@@ -1,4 +1,4 @@
-// IMT-050..IMT-053: the demo segmentation (tools/imitation/demo_segmentation.hpp) on synthetic
+// IMT-050..IMT-054: the demo segmentation (tools/imitation/demo_segmentation.hpp) on synthetic
 // probability tables, where the right answer is known by construction.
 #include <gtest/gtest.h>
 
@@ -68,6 +68,30 @@ TEST(DemoSegmentation, IMT052_NoSegmentShorterThanTheMinimumAndNeighboursDiffer)
       EXPECT_NE(s.styles[i], s.styles[i - 1]);
     }
   }
+}
+
+// A cut demo's segments must each be named with at least min_probability: two styles the network is
+// unsure of (p 0.5 within each half) are not cut, although the cut gains far more than its penalty;
+// without the rule, or with sure halves, they are.
+TEST(DemoSegmentation, IMT054_EverySegmentOfACutDemoIsOneTheNetworkCanName) {
+  std::vector<int> truth(10, 1);
+  for (int k = 0; k < 10; ++k) truth.push_back(3);
+  ChangePointParams p;
+  ASSERT_DOUBLE_EQ(p.min_probability, 0.6);
+  const DemoSegmentation unsure = segment_by_change_points(synthetic(truth, 0.5), p);
+  EXPECT_EQ(unsure.starts.size(), 1u);
+  const DemoSegmentation sure = segment_by_change_points(synthetic(truth, 0.9), p);
+  ASSERT_EQ(sure.starts.size(), 2u);
+  EXPECT_EQ(sure.starts[1], 10u);
+  p.min_probability = 0.0;
+  const DemoSegmentation off = segment_by_change_points(synthetic(truth, 0.5), p);
+  ASSERT_EQ(off.starts.size(), 2u);
+  EXPECT_EQ(off.styles[0], 1);
+  EXPECT_EQ(off.styles[1], 3);
+  // The whole demo stays one segment even when the network is unsure of it.
+  const DemoSegmentation one = segment_by_change_points(synthetic(std::vector<int>(20, 2), 0.3));
+  ASSERT_EQ(one.starts.size(), 1u);
+  EXPECT_EQ(one.styles[0], 2);
 }
 
 TEST(DemoSegmentation, IMT053_ShortDemoAndBadTables) {

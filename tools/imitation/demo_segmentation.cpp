@@ -17,6 +17,7 @@ DemoSegmentation segment_by_change_points(const PrefixTable& t, const ChangePoin
   if (n == 0 || t.log_p.size() != n * n) throw std::invalid_argument("segmentation: the prefix table is not n x n");
   // A demo too short for two segments is one segment.
   const std::size_t min_len = std::max<std::size_t>(1, params.min_snippets);
+  const double min_log_p = params.min_probability > 0.0 ? std::log(std::min(params.min_probability, 1.0)) : kNone;
 
   // best[j][c]: the best segmentation of snippets [0, j) whose last segment has style c.
   std::vector<std::array<double, kStyles>> best(n + 1);
@@ -45,6 +46,8 @@ DemoSegmentation segment_by_change_points(const PrefixTable& t, const ChangePoin
       if (!long_enough) continue;
       for (int c = 0; c < kStyles; ++c) {
         if (before[c] == kNone) continue;
+        // One of several segments is one the network can name (the whole demo always counts).
+        if (!(i == 0 && j == n) && !(lp[c] >= min_log_p)) continue;
         const double s = before[c] + static_cast<double>(j - i) * (std::isfinite(lp[c]) ? lp[c] : -1e3);
         if (s > best[j][c]) {
           best[j][c] = s;

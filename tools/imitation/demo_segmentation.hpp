@@ -5,14 +5,15 @@
 // with one style c scores, per segment [s, e), (e - s) log p_c([s, e - 1]) — the log-likelihood of
 // its snippets under the network's verdict on the whole segment, which is the verdict the flight
 // imitates (the style feature v of a segment is computed over all of it) — minus a penalty per cut.
-// Dynamic programming finds the best segmentation whose segments are at least `min_snippets` long
-// and whose neighbours have different styles; then each cut is moved to where the local evidence
-// switches from the style before to the style after.
+// Dynamic programming finds the best segmentation whose segments are at least `min_snippets` long,
+// whose neighbours have different styles, and (where there is more than one) each of which the
+// network names with probability at least `min_probability`; then each cut is moved to where the
+// local evidence switches from the style before to the style after.
 //
 // Why not the paper's rule alone (cut when the major style's running probability has fallen 0.6
 // from its peak, film/style/segmenter.hpp): measured on 30 mixed demos it found 4 of 49 true
 // boundaries within 1 s, because the running probability over everything since the last cut falls
-// slowly and often never by 0.6; this finds 12 of 49 (tools/imitation/README.md, "Mixed demos").
+// slowly and often never by 0.6; this finds 11 of 49 (tools/imitation/README.md, "Mixed demos").
 
 #include <array>
 #include <cstddef>
@@ -33,6 +34,10 @@ struct ChangePointParams {
   // were cut (6 of them orbits), against 4 at 3, for one boundary of 49 on the tuning set.
   std::size_t min_snippets = 4;       // a segment lasts at least this many snippets (1 s apart)
   double cut_penalty = 3.0;           // log-probability a cut must gain
+  // Session 9, on the same sets: single-style demos of seeds 100-159 (300) cut 12 -> 7 times and read
+  // right 284 -> 287 times; the tuning set's boundaries, segment styles and exact demos unchanged
+  // (0.55: 285 of 300; 0.65: 287, one boundary and two segment styles fewer; 0.7: 288, three and four).
+  double min_probability = 0.6;       // each segment of a cut demo, under its style; 0: off
   std::size_t refine_snippets = 2;    // how far (snippets) the refinement may move a cut; 0: off
   std::size_t local_half_window = 1;  // the refinement's local evidence: the network over [k - h, k + h]
 };
