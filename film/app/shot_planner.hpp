@@ -136,11 +136,12 @@ struct HeldLine {
 };
 
 // The circle an orbit holds (PlanRules::hold_orbit), kept by the caller for one segment like HeldLine:
-// unset at the segment's start, set by plan_next_waypoint() at the first waypoint that moves.
+// unset at the segment's start, set by plan_next_waypoint() at the first waypoint that moves
+// horizontally.
 struct HeldOrbit {
   bool set = false;
   double radius_m = 0.0;   // horizontal, about the subject
-  double height_m = 0.0;   // the waypoint's height
+  double height_m = 0.0;   // that first waypoint's height, held
   double sense = 1.0;      // +1 counter-clockwise seen from above, -1 clockwise
   double rate_rad_s = 0.0;
   // Input: the segment's duration (the circle sweeps at least kOrbitMinSweepRad in it). Non-finite

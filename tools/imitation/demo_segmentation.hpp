@@ -35,7 +35,8 @@ struct ChangePointParams {
   std::size_t min_snippets = 4;       // a segment lasts at least this many snippets (1 s apart)
   double cut_penalty = 3.0;           // log-probability a cut must gain
   // Session 9, on the same sets: single-style demos of seeds 100-159 (300) cut 12 -> 7 times and read
-  // right 284 -> 287 times; the tuning set's boundaries, segment styles and exact demos unchanged
+  // right 284 -> 287 times; on the tuning set with the closed loop's 5 mixed demos, boundaries,
+  // segment styles and exact demos unchanged
   // (0.55: 285 of 300; 0.65: 287, one boundary and two segment styles fewer; 0.7: 288, three and four).
   double min_probability = 0.6;       // each segment of a cut demo, under its style; 0: off
   std::size_t refine_snippets = 2;    // how far (snippets) the refinement may move a cut; 0: off
