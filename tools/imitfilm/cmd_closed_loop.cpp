@@ -71,6 +71,7 @@ struct FlightRow {
   std::uint64_t demo_seed = 0, scene_seed = 0;
   std::vector<imitation::SegmentVerdict> segments;
   std::vector<double> true_cuts_s, found_cuts_s;
+  std::vector<int> judged_styles;  // per demo segment: the true style at its middle
   bool demo_classified = false;  // the demo's own segments have the labelled styles
   bool classified = false, geometric = false;
   std::string safety;
@@ -80,6 +81,16 @@ struct FlightRow {
 };
 
 constexpr double kDemoFps = 4.0;  // the simulator's clips (DESIGN.md section 10)
+
+// A single-style flight is classified right when every segment it flew (more than one where the
+// demo was cut) is captured as the demo's true style.
+bool captured_all_as(const std::vector<imitation::SegmentVerdict>& segments, int style) {
+  if (segments.empty()) return false;
+  for (const auto& s : segments) {
+    if (s.captured_style != style) return false;
+  }
+  return true;
+}
 
 bool make_dir(const std::string& p) { return mkdir(p.c_str(), 0755) == 0 || errno == EEXIST; }
 const char* style_text(int s) { return film::to_string(static_cast<film::Style>(s)); }
@@ -199,7 +210,13 @@ FlightRow fly_one(const std::optional<sim::Style>& style, std::uint64_t demo_see
     o.out_dir = dir;
     o.scene_seed = scene_seed;
     o.framing_gain = framing_gain;
-    if (demo.style.file.n_segments == true_styles.size()) o.label_styles = true_styles;
+    // The judge tests each flown segment against the demo's true style at the middle of the demo
+    // segment it imitates (a single-style demo cut in two is judged as that one style twice).
+    for (std::size_t i = 0; i < demo.style.file.n_segments; ++i) {
+      const film::StyleSegment& ds = demo.style.file.segments[i];
+      o.label_styles.push_back(static_cast<int>(clip.trajectory().style_at(ds.start_s + 0.5 * ds.duration_s)));
+    }
+    row.judged_styles = o.label_styles;
     const imitation::JobResult r = imitation::run_imitation(
         demo, imitation::style_file_bytes(demo.style.file), o, "closed loop: " + demo.description);
     row.segments = r.verdict.segments;
@@ -328,12 +345,12 @@ int run(int argc, char** argv) {
     (void)a;
     ++b.n;
     b.demo_ok += r.demo_classified ? 1 : 0;
-    b.classified += r.segments[0].captured_style == want ? 1 : 0;
+    b.classified += captured_all_as(r.segments, want) ? 1 : 0;
     b.geometric += r.geometric ? 1 : 0;
     b.live += r.segments[0].live_agreement;
     if (r.baseline.flown && !r.baseline.segments.empty()) {
       ++b.bn;
-      b.bclassified += r.baseline.segments[0].captured_style == want ? 1 : 0;
+      b.bclassified += captured_all_as(r.baseline.segments, want) ? 1 : 0;
       b.bgeometric += r.baseline.geometric ? 1 : 0;
     }
   }
@@ -348,18 +365,22 @@ int run(int argc, char** argv) {
       for (double fc : r.found_cuts_s) best = std::min(best, std::fabs(fc - tc));
       cuts_within_1s += best <= 1.0 ? 1 : 0;
     }
-    for (const auto& s : r.segments) {
+    // Right: captured as the true style of the demo segment it imitates (not the style read there).
+    const auto right = [&r](const std::vector<imitation::SegmentVerdict>& segs, std::size_t i) {
+      return i < r.judged_styles.size() && segs[i].captured_style == r.judged_styles[i];
+    };
+    for (std::size_t i = 0; i < r.segments.size(); ++i) {
       ++seg_total;
-      seg_right += s.captured_style == s.demo_style ? 1 : 0;
+      seg_right += right(r.segments, i) ? 1 : 0;
     }
     if (!r.baseline.flown) {
       base_missing += mixed_steps > 0 ? 1 : 0;
       continue;
     }
     ++base_demos;
-    for (const auto& s : r.baseline.segments) {
+    for (std::size_t i = 0; i < r.baseline.segments.size(); ++i) {
       ++base_total;
-      base_right += s.captured_style == s.demo_style ? 1 : 0;
+      base_right += right(r.baseline.segments, i) ? 1 : 0;
     }
   }
   // Training time of the scratch networks (every flown baseline, mixed and single).
