@@ -46,8 +46,9 @@ DemoSegmentation segment_by_change_points(const PrefixTable& t, const ChangePoin
       if (!long_enough) continue;
       for (int c = 0; c < kStyles; ++c) {
         if (before[c] == kNone) continue;
-        // One of several segments is one the network can name (the whole demo always counts).
-        if (!(i == 0 && j == n) && !(lp[c] >= min_log_p)) continue;
+        // One of several segments is one the network can name (the whole demo always counts; with
+        // the rule off, a non-finite entry is scored as very unlikely below, as before).
+        if (min_log_p > kNone && !(i == 0 && j == n) && !(lp[c] >= min_log_p)) continue;
         const double s = before[c] + static_cast<double>(j - i) * (std::isfinite(lp[c]) ? lp[c] : -1e3);
         if (s > best[j][c]) {
           best[j][c] = s;
