@@ -18,6 +18,7 @@
 #include "models/nets/int_networks.hpp"
 #include "models/weights/shipped.hpp"
 #include "tools/imitation/demo_segmentation.hpp"
+#include "tools/imitation/framing_cut.hpp"
 
 namespace imitfilm::imitation {
 
@@ -79,6 +80,7 @@ StyleExtraction classify_features(const std::vector<float>& fg, const std::vecto
   r.curve.resize(n);
   for (std::size_t k = 0; k < n; ++k) r.curve_t_s.push_back(static_cast<double>(k * kStride + kSnippet) / fps);
   std::vector<std::size_t> starts{0};
+  std::vector<std::size_t> cut_frames{0};  // the frame each segment starts at (change points only)
   std::int8_t v[96];
   float logits[5];
   if (segment && segmenter == Segmenter::kChangePoints) {
@@ -97,7 +99,21 @@ StyleExtraction classify_features(const std::vector<float>& fg, const std::vecto
     }
     const DemoSegmentation ds = segment_by_change_points(table);
     starts = ds.starts;
-    for (std::size_t s = 1; s < starts.size(); ++s) r.cut_t_s.push_back(static_cast<double>(starts[s] * kStride) / fps);
+    // Then each cut to the frame where the framing changes (framing_cut.hpp), never closer than a
+    // snippet to the cut before it or to the next one; the segment's network verdict and style
+    // feature are taken over the snippets from the one nearest the moved cut.
+    cut_frames.assign(1, 0);
+    for (std::size_t s = 1; s < starts.size(); ++s) {
+      const std::size_t next = s + 1 < starts.size() ? starts[s + 1] * kStride : static_cast<std::size_t>(frames);
+      std::size_t cut = starts[s] * kStride;
+      const std::size_t lo = cut_frames[s - 1] + kSnippet;
+      if (next >= kSnippet && lo < next - kSnippet) {
+        cut = refine_cut_by_framing(fg, static_cast<std::size_t>(frames), cut, lo, next - kSnippet);
+      }
+      cut_frames.push_back(cut);
+      starts[s] = (cut + kStride / 2) / kStride;
+    }
+    for (std::size_t s = 1; s < starts.size(); ++s) r.cut_t_s.push_back(static_cast<double>(cut_frames[s]) / fps);
     std::size_t seg_i = 0;
     for (std::size_t k = 0; k < n; ++k) {
       while (seg_i + 1 < starts.size() && starts[seg_i + 1] <= k) ++seg_i;
@@ -118,6 +134,8 @@ StyleExtraction classify_features(const std::vector<float>& fg, const std::vecto
   }
   film::StyleFile& sf = r.file;
   sf.model_digest = digest;
+  // Where segment i starts: the moved cut's frame where there is one, else its first snippet's.
+  const auto start_frame = [&](std::size_t i) { return i < cut_frames.size() ? cut_frames[i] : starts[i] * kStride; };
   for (std::size_t i = 0; i < starts.size() && sf.n_segments < film::kMaxSegments; ++i) {
     const std::size_t s0 = starts[i];
     const std::size_t s1 = i + 1 < starts.size() ? starts[i + 1] : n;  // exclusive
@@ -127,8 +145,8 @@ StyleExtraction classify_features(const std::vector<float>& fg, const std::vecto
     int best = 0;
     for (int c = 1; c < 5; ++c) best = out.probability[c] > out.probability[best] ? c : best;
     out.style = static_cast<std::uint8_t>(best);
-    out.start_s = static_cast<float>(static_cast<double>(s0 * kStride) / fps);
-    const double end_s = i + 1 < starts.size() ? static_cast<double>(s1 * kStride) / fps : static_cast<double>(frames) / fps;
+    out.start_s = static_cast<float>(static_cast<double>(start_frame(i)) / fps);
+    const double end_s = static_cast<double>(i + 1 < starts.size() ? start_frame(i + 1) : static_cast<std::size_t>(frames)) / fps;
     out.duration_s = static_cast<float>(end_s - out.start_s);
     // Framing: the median on-screen height of the visible subject over the segment's frames.
     const std::size_t f0 = s0 * kStride;

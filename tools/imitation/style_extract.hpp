@@ -1,8 +1,8 @@
 #pragma once
 // Style extraction (paper sections 4.1-4.2 and 4.5) on the shipped integer networks, the same code
 // the flight binary runs: per-frame features -> 8-frame snippets every 4 frames -> embeddings -> the
-// per-snippet probability curve of the five styles -> the segments (demo_segmentation.hpp, or the
-// paper's 0.6 cut rule) -> a style file with each segment's style feature. Host only (OpenCV reads videos). Errors throw std::runtime_error with a
+// per-snippet probability curve of the five styles -> the segments (demo_segmentation.hpp, each cut
+// then moved to where the framing changes, framing_cut.hpp; or the paper's 0.6 cut rule) -> a style file with each segment's style feature. Host only (OpenCV reads videos). Errors throw std::runtime_error with a
 // message that says what was wrong and what to do.
 
 #include <array>
@@ -19,7 +19,7 @@ struct StyleExtraction {
   std::size_t snippets = 0;
   std::vector<double> curve_t_s;                 // end time of each snippet
   std::vector<std::array<float, 5>> curve;       // probabilities per snippet (from its segment's start)
-  std::vector<double> cut_t_s;                   // where the segmentation cut
+  std::vector<double> cut_t_s;                   // where the segmentation cut (to the frame)
   film::StyleFile file{};                        // the segments, with their style features
 };
 
