@@ -5,7 +5,7 @@
 // the style network classifies as the demo's style, and the fraction that the simulator's geometric
 // style tests pass on the flown trajectory (an independent judge); then mixed demos: where the demo
 // segmentation (tools/imitation/demo_segmentation.hpp) cut the demo against its true boundaries, and
-// each segment's captured style, beside the scratch baseline of Table 5 (Huang et al. 2019: the same
+// the captured style of each true segment, beside the scratch baseline of Table 5 (Huang et al. 2019: the same
 // demo, the same scene, flown with action networks trained from scratch on each demo segment alone;
 // models/trainer/scratch.hpp). The baseline needs the trainer (libtorch); a build without it reports
 // the baseline as unavailable.
@@ -72,6 +72,10 @@ struct FlightRow {
   std::vector<imitation::SegmentVerdict> segments;
   std::vector<double> true_cuts_s, found_cuts_s;
   std::vector<int> judged_styles;  // per demo segment: the true style at its middle
+  // The demo's true segments (their middles and styles) and where each demo segment read starts:
+  // a mixed demo's segments are judged over the true ones, so a segment the extraction missed counts.
+  std::vector<double> true_mids_s, read_starts_s;
+  std::vector<int> true_styles;
   bool demo_classified = false;  // the demo's own segments have the labelled styles
   bool classified = false, geometric = false;
   std::string safety;
@@ -197,8 +201,10 @@ FlightRow fly_one(const std::optional<sim::Style>& style, std::uint64_t demo_see
     const auto& segs = clip.trajectory().segments();
     for (std::size_t i = 0; i < segs.size(); ++i) {
       true_styles.push_back(static_cast<int>(segs[i].style));
+      row.true_mids_s.push_back(0.5 * (segs[i].start_s + segs[i].end_s));
       if (i > 0) row.true_cuts_s.push_back(segs[i].start_s);
     }
+    row.true_styles = true_styles;
     imitation::DemoInput demo = imitation::load_demo(dir + "/demo.json", nullptr);
     demo.description = row.demo_style + " demo, seed " + std::to_string(demo_seed);
     row.found_cuts_s = demo.style.cut_t_s;
@@ -215,6 +221,7 @@ FlightRow fly_one(const std::optional<sim::Style>& style, std::uint64_t demo_see
     for (std::size_t i = 0; i < demo.style.file.n_segments; ++i) {
       const film::StyleSegment& ds = demo.style.file.segments[i];
       o.label_styles.push_back(static_cast<int>(clip.trajectory().style_at(ds.start_s + 0.5 * ds.duration_s)));
+      row.read_starts_s.push_back(ds.start_s);
     }
     row.judged_styles = o.label_styles;
     const imitation::JobResult r = imitation::run_imitation(
@@ -365,22 +372,27 @@ int run(int argc, char** argv) {
       for (double fc : r.found_cuts_s) best = std::min(best, std::fabs(fc - tc));
       cuts_within_1s += best <= 1.0 ? 1 : 0;
     }
-    // Right: captured as the true style of the demo segment it imitates (not the style read there).
-    const auto right = [&r](const std::vector<imitation::SegmentVerdict>& segs, std::size_t i) {
-      return i < r.judged_styles.size() && segs[i].captured_style == r.judged_styles[i];
+    // Right, per true segment of the demo: the flown segment that imitates the demo at the true
+    // segment's middle is captured as the true segment's style. A true segment the extraction
+    // merged into its neighbour is then judged by the neighbour's flight (and is wrong unless that
+    // footage still reads as its style).
+    const auto right = [&r](const std::vector<imitation::SegmentVerdict>& segs, std::size_t j) {
+      std::size_t i = 0;
+      while (i + 1 < r.read_starts_s.size() && r.read_starts_s[i + 1] <= r.true_mids_s[j]) ++i;
+      return i < segs.size() && segs[i].captured_style == r.true_styles[j];
     };
-    for (std::size_t i = 0; i < r.segments.size(); ++i) {
+    for (std::size_t j = 0; j < r.true_styles.size(); ++j) {
       ++seg_total;
-      seg_right += right(r.segments, i) ? 1 : 0;
+      seg_right += right(r.segments, j) ? 1 : 0;
     }
     if (!r.baseline.flown) {
       base_missing += mixed_steps > 0 ? 1 : 0;
       continue;
     }
     ++base_demos;
-    for (std::size_t i = 0; i < r.baseline.segments.size(); ++i) {
+    for (std::size_t j = 0; j < r.true_styles.size(); ++j) {
       ++base_total;
-      base_right += right(r.baseline.segments, i) ? 1 : 0;
+      base_right += right(r.baseline.segments, j) ? 1 : 0;
     }
   }
   // Training time of the scratch networks (every flown baseline, mixed and single).
@@ -416,7 +428,7 @@ int run(int argc, char** argv) {
                      double(a.bgeometric) / a.bn);
       }
     }
-    std::fprintf(md, "\nMixed demos: %d of %d true boundaries found within 1 s; %d of %d segments captured in the demo segment's style.\n",
+    std::fprintf(md, "\nMixed demos: %d of %d true boundaries found within 1 s; %d of %d true segments captured in their style (judged by the flown segment imitating each one's middle).\n",
                  cuts_within_1s, cuts_total, seg_right, seg_total);
     if (mixed > 0 && mixed_steps > 0) {
       std::fprintf(md, "\n## Mixed demos against the scratch baseline (paper Table 5)\n\n"
@@ -573,10 +585,10 @@ int run(int argc, char** argv) {
       }
     }
     if (mixed > 0) {
-      std::printf("  mixed: %d of %d boundaries within 1 s, %d of %d segments captured right\n", cuts_within_1s, cuts_total,
+      std::printf("  mixed: %d of %d boundaries within 1 s, %d of %d true segments captured right\n", cuts_within_1s, cuts_total,
                   seg_right, seg_total);
       if (mixed_steps > 0) {
-        std::printf("  mixed, scratch baseline (Huang et al. 2019): %d of %d segments captured right (%d of %lld demos flown)\n",
+        std::printf("  mixed, scratch baseline (Huang et al. 2019): %d of %d true segments captured right (%d of %lld demos flown)\n",
                     base_right, base_total, base_demos, mixed);
       }
     }
