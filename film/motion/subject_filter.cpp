@@ -9,6 +9,11 @@ bool localise_subject(const Intrinsics& k, const CameraPose& pose, const Subject
       box.cy_px > k.height_px) {
     return false;
   }
+  // A box that reaches the picture's top or bottom edge has been cut off there: that edge is the
+  // picture's, not the subject's head or feet, and taking it for them puts the subject too far
+  // away (see the header).
+  const double top = box.cy_px - box.h_px / 2.0, bottom = box.cy_px + box.h_px / 2.0;
+  if (top < kBoxEdgeMarginPx || bottom > k.height_px - kBoxEdgeMarginPx) return false;
   // The subject is a vertical segment of known height whose top projects to the box's top edge and
   // whose feet to its bottom edge. With r_t and r_b the rays through those two points, the feet are
   // F = C + l r_b and the head C + m r_t = F + (0, 0, H); equal horizontal distance gives

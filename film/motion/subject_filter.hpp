@@ -12,7 +12,14 @@ struct SubjectBox {
   double cx_px = 0, cy_px = 0, w_px = 0, h_px = 0;
 };
 
-// The subject's feet in the world from its box; false when the box is degenerate or off-image.
+// The subject's feet in the world from its box; false when the box is degenerate or off-image, or
+// when it reaches within kBoxEdgeMarginPx of the picture's top or bottom: a subject leaving the
+// bottom of the picture under a fly-through's pass was placed farther ahead every frame, its
+// filter learnt the drone's own speed (about 4 m/s), and the predicted subject ran away, so the
+// look back after the pass (film/app/shot_planner.hpp) turned to the wrong place. Without a
+// measurement the filter predicts on (mixed closed loop: 6 -> 7 of 13 segments right; the
+// single-style flights unchanged).
+inline constexpr double kBoxEdgeMarginPx = 2.0;
 bool localise_subject(const Intrinsics& k, const CameraPose& pose, const SubjectBox& box, double subject_height_m,
                       Vec3& feet_m);
 

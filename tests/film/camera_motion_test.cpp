@@ -51,6 +51,14 @@ TEST(SubjectLocalisation, CAM002_BoxOfAKnownHeightGivesThePosition) {
   EXPECT_FALSE(localise_subject(kK, CameraPose{}, SubjectBox{320, 240, 10, 0.5}, 1.75, est));
   EXPECT_FALSE(localise_subject(kK, CameraPose{}, SubjectBox{NAN, 240, 10, 50}, 1.75, est));
   EXPECT_FALSE(localise_subject(kK, CameraPose{}, SubjectBox{9999, 240, 10, 50}, 1.75, est));
+  // Cut off by the picture's bottom or top edge (or reaching past it): no position, whatever the
+  // box says; a box just inside the margin still gives one.
+  const CameraPose down{{0, 0, 6}, 0.0, -0.4};
+  EXPECT_FALSE(localise_subject(kK, down, SubjectBox{320, 455, 20, 50}, 1.75, est));  // bottom at 480
+  EXPECT_FALSE(localise_subject(kK, down, SubjectBox{320, 470, 20, 50}, 1.75, est));  // past it
+  EXPECT_FALSE(localise_subject(kK, down, SubjectBox{320, 25, 20, 50}, 1.75, est));   // top at 0
+  EXPECT_TRUE(localise_subject(kK, down, SubjectBox{320, 452, 20, 50}, 1.75, est));   // bottom at 477
+  EXPECT_TRUE(localise_subject(kK, down, SubjectBox{320, 28, 20, 50}, 1.75, est));    // top at 3
 }
 
 TEST(SubjectKalman, CAM003_TracksAConstantVelocityWalkerThroughNoise) {
