@@ -2,9 +2,9 @@
 // Where exactly a demo's shot changes, near a cut that the segmentation (demo_segmentation.hpp)
 // placed only roughly. The style network judges snippets of 2 s, one a second, and needs several
 // of them before it is sure of a style, so its cuts land seconds from the truth (median 3.7 s on
-// the tuning set). Each shot, though, keeps its subject in a place of its own on screen (a fly-by
-// off to one side, a follow low and centred, ...), so the frame where the subject's on-screen
-// position changes most is where one shot hands over to the next. The cut is moved, within
+// the tuning set). Each shot, though, frames its subject in a place of its own on screen, so the
+// frame where the subject's on-screen position changes most is where one shot hands over to the
+// next. The cut is moved, within
 // `search_frames`, to the frame that best splits the subject's position in the `window_frames`
 // before it from that in the `window_frames` after it (the largest between-window difference of
 // the means, weighted as a two-sample statistic). The motion field's statistics (pan, tilt,
@@ -25,11 +25,11 @@ struct FramingCutParams {
 
 // fg: frames x 6 foreground features (film/features/features.hpp). A frame where the subject is
 // lost holds the position (0, 0) there and counts as it is: a subject leaving the picture (a
-// fly-through passing over it) is a change of framing too, and leaving such frames out placed 2 of
-// the tuning set's 57 cuts worse. Returns the frame, in [lo + 1, hi] and within `search_frames` of
-// `cut`, where the shot changes; `cut` itself where that range is empty. Windows never reach before
-// `lo` or after `hi`. Throws std::invalid_argument when fg holds fewer
-// than `frames` frames or lo >= hi.
+// fly-through passing over it) is a change of framing too (leaving such frames out found 2 fewer
+// of the tuning set's 57 boundaries within 1 s). Returns the frame, in [lo + 1, hi] and within
+// `search_frames` of `cut`, where the shot changes; `cut` itself where that range is empty. Windows
+// never reach before `lo` or after `hi`. Throws std::invalid_argument when fg holds fewer than
+// `frames` frames, lo >= hi or hi >= frames.
 std::size_t refine_cut_by_framing(const std::vector<float>& fg, std::size_t frames, std::size_t cut, std::size_t lo,
                                   std::size_t hi, const FramingCutParams& params = {});
 

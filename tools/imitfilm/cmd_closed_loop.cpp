@@ -5,9 +5,9 @@
 // the style network classifies as the demo's style, and the fraction that the simulator's geometric
 // style tests pass on the flown trajectory (an independent judge); then mixed demos: where the demo
 // segmentation (tools/imitation/demo_segmentation.hpp) cut the demo against its true boundaries, and
-// the captured style of each true segment, beside the scratch baseline of Table 5 (Huang et al. 2019: the same
-// demo, the same scene, flown with action networks trained from scratch on each demo segment alone;
-// models/trainer/scratch.hpp). The baseline needs the trainer (libtorch); a build without it reports
+// the captured style of each true segment, beside the scratch baseline of Table 5 (Huang et al.
+// 2019: the same demo, the same scene, flown with action networks trained from scratch on each demo
+// segment alone; models/trainer/scratch.hpp). The baseline needs the trainer (libtorch); a build without it reports
 // the baseline as unavailable.
 
 #include <sys/stat.h>
@@ -71,7 +71,6 @@ struct FlightRow {
   std::uint64_t demo_seed = 0, scene_seed = 0;
   std::vector<imitation::SegmentVerdict> segments;
   std::vector<double> true_cuts_s, found_cuts_s;
-  std::vector<int> judged_styles;  // per demo segment: the true style at its middle
   // The demo's true segments (their middles and styles) and where each demo segment read starts:
   // a mixed demo's segments are judged over the true ones, so a segment the extraction missed counts.
   std::vector<double> true_mids_s, read_starts_s;
@@ -223,7 +222,6 @@ FlightRow fly_one(const std::optional<sim::Style>& style, std::uint64_t demo_see
       o.label_styles.push_back(static_cast<int>(clip.trajectory().style_at(ds.start_s + 0.5 * ds.duration_s)));
       row.read_starts_s.push_back(ds.start_s);
     }
-    row.judged_styles = o.label_styles;
     const imitation::JobResult r = imitation::run_imitation(
         demo, imitation::style_file_bytes(demo.style.file), o, "closed loop: " + demo.description);
     row.segments = r.verdict.segments;
