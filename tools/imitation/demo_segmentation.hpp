@@ -13,9 +13,9 @@
 // Why not the paper's rule alone (cut when the major style's running probability has fallen 0.6
 // from its peak, film/style/segmenter.hpp): measured on 30 mixed demos it found 4 of 49 true
 // boundaries within 1 s, because the running probability over everything since the last cut falls
-// slowly and often never by 0.6; this finds 11 of 49 (tools/imitation/README.md, "Mixed demos"), and
-// with each cut then moved to where the framing changes (framing_cut.hpp) 25 of the 57 of the tuning
-// set with the closed loop's demos.
+// slowly and often never by 0.6; this finds 11 of 49 (tools/imitation/README.md, "Mixed demos").
+// style_extract.cpp then moves each cut on to where the framing changes (framing_cut.hpp): 25 of the
+// 57 boundaries of the tuning set with the closed loop's demos.
 
 #include <array>
 #include <cstddef>
