@@ -31,8 +31,8 @@ if(IMITFILM_HOST_TOOLS AND NOT CMAKE_CROSSCOMPILING AND TARGET imitfilm_imitatio
       LIBS imitfilm_imitation_test_fixture imitfilm_trainer imitfilm_models_features)
   endif()
 
-  # IMT-050..IMT-054: the demo segmentation on synthetic probability tables; IMT-055..IMT-058: its
-  # cuts moved to where the framing changes, on synthetic foreground features (no flight).
+  # IMT-050..IMT-054, IMT-059: the demo segmentation on synthetic probability tables; IMT-055..IMT-058,
+  # IMT-060: its cuts moved to where the framing changes, on synthetic foreground features (no flight).
   imitfilm_add_gtest(imitation_segmentation_tests
     SOURCES demo_segmentation_test.cpp framing_cut_test.cpp
     LIBS imitfilm_imitation)

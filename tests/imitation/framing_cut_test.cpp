@@ -1,4 +1,4 @@
-// IMT-055..IMT-058: moving a rough cut to where the framing changes (tools/imitation/framing_cut.hpp),
+// IMT-055..IMT-058, IMT-060: moving a rough cut to where the framing changes (tools/imitation/framing_cut.hpp),
 // on synthetic foreground features whose change frame is known by construction.
 #include <gtest/gtest.h>
 
@@ -78,6 +78,19 @@ TEST(FramingCut, IMT058_BadInputThrows) {
   EXPECT_THROW(refine_cut_by_framing(fg, kFrames + 1, 50, 8, 100), std::invalid_argument);  // too few features
   EXPECT_THROW(refine_cut_by_framing(fg, kFrames, 50, 60, 60), std::invalid_argument);      // empty range
   EXPECT_THROW(refine_cut_by_framing(fg, kFrames, 50, 8, kFrames), std::invalid_argument);  // past the end
+}
+
+// The score the segmentation's cut bonus reads: largest at the blend's centre, near 0 far from any
+// change, 0 at the range's first frame (no window before it), same preconditions as the move.
+TEST(FramingCut, IMT060_ChangeScorePeaksWhereTheFramingChanges) {
+  const auto fg = framing(50, 0.3, 0.5, 0.7, 0.4);
+  const std::size_t hi = kFrames - 1;
+  const double at = framing_change_score(fg, kFrames, 50, 0, hi);
+  EXPECT_GT(at, 50.0);  // past the segmentation's threshold
+  for (std::size_t f : {30u, 40u, 60u, 70u}) EXPECT_LT(framing_change_score(fg, kFrames, f, 0, hi), at) << f;
+  EXPECT_LT(framing_change_score(fg, kFrames, 110, 0, hi), 1.0);
+  EXPECT_EQ(framing_change_score(fg, kFrames, 0, 0, hi), 0.0);
+  EXPECT_THROW(framing_change_score(fg, kFrames + 1, 50, 0, 100), std::invalid_argument);
 }
 
 }  // namespace

@@ -10,11 +10,39 @@ namespace imitfilm::imitation {
 namespace {
 constexpr int kStyles = 5;
 constexpr double kNone = -std::numeric_limits<double>::infinity();
+
+int verdict(const std::array<double, kStyles>& log_p) {
+  int best = 0;
+  for (int c = 1; c < kStyles; ++c) best = log_p[c] > log_p[best] ? c : best;
+  return best;
+}
+
+// What a cut before snippet i gains from the framing evidence (0 everywhere without it). The gate:
+// a framing change inside one shot (a fly-by's subject crossing the picture) must not cut a demo
+// whose network verdict is the same on both sides; with it, single-style demos are cut no more often.
+std::vector<double> framing_bonus(const PrefixTable& t, const ChangePointParams& params,
+                                  const std::vector<double>* framing_score) {
+  std::vector<double> bonus(t.n, 0.0);
+  if (framing_score == nullptr || params.framing_per_unit <= 0.0) return bonus;
+  const std::size_t g = params.framing_gate;
+  for (std::size_t i = 1; i < t.n; ++i) {  // bounded: n snippets
+    const double score = (*framing_score)[i];
+    if (!std::isfinite(score) || score <= params.framing_threshold) continue;
+    if (g > 0 && (i < g || i + g > t.n || verdict(t.at(i - g, i - 1)) == verdict(t.at(i, i + g - 1)))) continue;
+    bonus[i] = std::min(params.framing_cap, params.framing_per_unit * (score - params.framing_threshold));
+  }
+  return bonus;
+}
 }  // namespace
 
-DemoSegmentation segment_by_change_points(const PrefixTable& t, const ChangePointParams& params) {
+DemoSegmentation segment_by_change_points(const PrefixTable& t, const ChangePointParams& params,
+                                          const std::vector<double>* framing_score) {
   const std::size_t n = t.n;
   if (n == 0 || t.log_p.size() != n * n) throw std::invalid_argument("segmentation: the prefix table is not n x n");
+  if (framing_score != nullptr && framing_score->size() != n) {
+    throw std::invalid_argument("segmentation: the framing score is not one per snippet");
+  }
+  const std::vector<double> bonus = framing_bonus(t, params, framing_score);
   // A demo too short for two segments is one segment.
   const std::size_t min_len = std::max<std::size_t>(1, params.min_snippets);
   const double min_log_p = params.min_probability > 0.0 ? std::log(std::min(params.min_probability, 1.0)) : kNone;
@@ -33,8 +61,8 @@ DemoSegmentation segment_by_change_points(const PrefixTable& t, const ChangePoin
       before_style[c] = -1;
       if (i == 0) continue;
       for (int p = 0; p < kStyles; ++p) {
-        if (p != c && best[i][p] - params.cut_penalty > before[c]) {
-          before[c] = best[i][p] - params.cut_penalty;
+        if (p != c && best[i][p] - params.cut_penalty + bonus[i] > before[c]) {
+          before[c] = best[i][p] - params.cut_penalty + bonus[i];
           before_style[c] = p;
         }
       }

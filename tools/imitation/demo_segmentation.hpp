@@ -14,8 +14,9 @@
 // from its peak, film/style/segmenter.hpp): measured on 30 mixed demos it found 4 of 49 true
 // boundaries within 1 s, because the running probability over everything since the last cut falls
 // slowly and often never by 0.6; this finds 11 of 49 (tools/imitation/README.md, "Mixed demos").
-// style_extract.cpp then moves each cut on to where the framing changes (framing_cut.hpp): 25 of the
-// 57 boundaries of the tuning set with the closed loop's demos.
+// A change of framing (framing_cut.hpp) where the network's verdicts on the two sides differ pays
+// towards a cut, and style_extract.cpp then moves each cut on to where the framing changes: 30 of
+// the 57 boundaries of the tuning set with the closed loop's demos.
 
 #include <array>
 #include <cstddef>
@@ -43,6 +44,16 @@ struct ChangePointParams {
   double min_probability = 0.6;       // each segment of a cut demo, under its style; 0: off
   std::size_t refine_snippets = 2;    // how far (snippets) the refinement may move a cut; 0: off
   std::size_t local_half_window = 1;  // the refinement's local evidence: the network over [k - h, k + h]
+  // Session 11, the framing evidence in the cut itself (a shot change that the network alone does
+  // not pay a cut for): on the tuning set boundaries within 1 s 25 -> 30 of 57 and segments right at
+  // their middle 56 -> 65 of 92; held out (seeds 630-659) 16 -> 21 of 43 and 54 -> 57 of 73; single-style
+  // demos (seeds 100-159) unchanged, 287 of 300 read right, 7 cut. Without the gate the tuning set
+  // gave 29 and 64 (tools/imitation/README.md). Per unit 0.1-0.4, threshold 30-70, cap 6-10 and
+  // gate 2-4 snippets moved the tuning set's boundaries by at most one.
+  double framing_threshold = 50.0;    // framing score (squared MADs, framing_cut.hpp) below which it says nothing
+  double framing_per_unit = 0.2;      // log-probability per unit of framing score above the threshold
+  double framing_cap = 6.0;           // the largest framing bonus of one cut
+  std::size_t framing_gate = 3;       // snippets on each side whose verdicts must differ; 0: no gate
 };
 
 struct DemoSegmentation {
@@ -51,6 +62,11 @@ struct DemoSegmentation {
 };
 
 // Throws std::invalid_argument for a table whose size is not n * n or n == 0.
-DemoSegmentation segment_by_change_points(const PrefixTable& table, const ChangePointParams& params = {});
+// framing_score (optional, n entries): how strongly the subject's on-screen position changes where
+// snippet i starts (framing_cut.hpp, framing_change_score). Where it passes `framing_threshold`
+// and the network reads the snippets just before and just after as different styles, a cut there
+// gains framing_per_unit x (score - threshold), at most `framing_cap`.
+DemoSegmentation segment_by_change_points(const PrefixTable& table, const ChangePointParams& params = {},
+                                          const std::vector<double>* framing_score = nullptr);
 
 }  // namespace imitfilm::imitation

@@ -30,6 +30,12 @@ struct FramingCutParams {
 // `search_frames` of `cut`, where the shot changes; `cut` itself where that range is empty. Windows
 // never reach before `lo` or after `hi`. Throws std::invalid_argument when fg holds fewer than
 // `frames` frames, lo >= hi or hi >= frames.
+// How strongly the framing changes at frame `f`: the two-sample statistic of the subject's
+// position in the `window_frames` before f against those from f on (windows clipped to [lo, hi]),
+// in squared median absolute deviations. 0 where a window is empty. Same preconditions as below.
+double framing_change_score(const std::vector<float>& fg, std::size_t frames, std::size_t f, std::size_t lo,
+                            std::size_t hi, const FramingCutParams& params = {});
+
 std::size_t refine_cut_by_framing(const std::vector<float>& fg, std::size_t frames, std::size_t cut, std::size_t lo,
                                   std::size_t hi, const FramingCutParams& params = {});
 

@@ -97,7 +97,12 @@ StyleExtraction classify_features(const std::vector<float>& fg, const std::vecto
         for (int c = 0; c < 5; ++c) table.log_p[i * n + k][c] = std::log(std::max(p[c], 1e-30f));
       }
     }
-    const DemoSegmentation ds = segment_by_change_points(table);
+    // The framing evidence where each snippet starts (framing_cut.hpp), for the cut bonus.
+    std::vector<double> framing(n, 0.0);
+    for (std::size_t i = 1; i < n; ++i) {
+      framing[i] = framing_change_score(fg, static_cast<std::size_t>(frames), i * kStride, 0, static_cast<std::size_t>(frames) - 1);
+    }
+    const DemoSegmentation ds = segment_by_change_points(table, {}, &framing);
     starts = ds.starts;
     // Then each cut to the frame where the framing changes (framing_cut.hpp), never closer than a
     // snippet to the cut before it or to the next one; the segment's network verdict and style
