@@ -37,6 +37,11 @@ if(IMITFILM_HOST_TOOLS AND NOT CMAKE_CROSSCOMPILING AND TARGET imitfilm_imitatio
     SOURCES demo_segmentation_test.cpp framing_cut_test.cpp
     LIBS imitfilm_imitation)
 
+  # IMT-061: a mixed demo's later segments start from the new shot's action (a rendered demo, no flight).
+  imitfilm_add_gtest(imitation_style_extract_tests
+    SOURCES style_extract_test.cpp
+    LIBS imitfilm_imitation_test_fixture imitfilm_models_features)
+
   # IMT-030..IMT-036: bad input to `imitfilm imitate`: a clear error, never a flight.
   if(TARGET imitfilm)
     add_test(NAME imitation_cli_bad_input

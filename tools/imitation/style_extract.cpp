@@ -25,6 +25,13 @@ namespace imitfilm::imitation {
 namespace {
 constexpr std::size_t kSnippet = 8;
 constexpr std::size_t kStride = 4;
+// A later segment's first frames are the demo's hand-over from the shot before (the simulator blends
+// two shots over 2 s or more around the boundary), so how the camera moves and where it stands there
+// are the hand-over's, not the new shot's. A later segment's initial action and start viewpoint are
+// therefore read from the snippet this many frames (4 s) after its first (clamped to the segment).
+// Measured on 20 mixed demos in closed loop (session 11, tools/imitation/README.md): segments
+// captured right 30 -> 32 of 54 for the action alone, 34 with the viewpoint too.
+constexpr std::size_t kLaterSegmentShotDelayFrames = 16;
 
 void softmax(const float* logits, float* p) {
   float m = logits[0];
@@ -168,10 +175,14 @@ StyleExtraction classify_features(const std::vector<float>& fg, const std::vecto
       out.framing_range[0] = std::min(1.0f, hs[hs.size() / 10]);
       out.framing_range[1] = std::min(1.0f, hs[(hs.size() * 9) / 10]);
     }
-    // How the demo starts framing the subject: its mean orientation over the first snippet.
+    // Where the segment's own shot starts: its first snippet, or for a later segment the snippet
+    // after the hand-over (kLaterSegmentShotDelayFrames).
+    std::size_t shot_f0 = f0;
+    if (i > 0 && f1 >= f0 + kSnippet) shot_f0 = std::min(f0 + kLaterSegmentShotDelayFrames, f1 - kSnippet);
+    // How the demo starts framing the subject: its mean orientation over that snippet.
     double os = 0.0, oc = 0.0;
     int seen = 0;
-    for (std::size_t f = f0; f < f0 + kSnippet && f < static_cast<std::size_t>(frames); ++f) {
+    for (std::size_t f = shot_f0; f < shot_f0 + kSnippet && f < static_cast<std::size_t>(frames); ++f) {
       if (fg[f * 6 + 3] <= 0.0f) continue;
       os += fg[f * 6 + 4];
       oc += fg[f * 6 + 5];
@@ -182,8 +193,8 @@ StyleExtraction classify_features(const std::vector<float>& fg, const std::vecto
       out.start_orient[0] = static_cast<float>(os / on);
       out.start_orient[1] = static_cast<float>(oc / on);
     }
-    // The demo camera's action at the end of the segment's first snippet (a_k of the training data).
-    const std::size_t fa = f0 + kSnippet - 1;
+    // The demo camera's action at the end of that snippet (a_k of the training data).
+    const std::size_t fa = shot_f0 + kSnippet - 1;
     if (action != nullptr && action->size() >= static_cast<std::size_t>(frames) * 7 && fa < static_cast<std::size_t>(frames)) {
       bool ok = true;
       for (int k = 0; k < 7; ++k) {
