@@ -61,7 +61,8 @@ struct DemoSegmentation {
   std::vector<int> styles;          // the style of each segment
 };
 
-// Throws std::invalid_argument for a table whose size is not n * n or n == 0.
+// Throws std::invalid_argument for a table whose size is not n * n or n == 0, or a framing score
+// that is not n long.
 // framing_score (optional, n entries): how strongly the subject's on-screen position changes where
 // snippet i starts (framing_cut.hpp, framing_change_score). Where it passes `framing_threshold`
 // and the network reads the snippets just before and just after as different styles, a cut there

@@ -23,9 +23,7 @@ double robust_scale(const std::vector<float>& fg, std::size_t frames, std::size_
   std::nth_element(v.begin(), mid, v.end());
   return 1.4826 * *mid;
 }
-}  // namespace
 
-namespace {
 struct Scales {
   std::array<double, 2> inv{};
 };

@@ -9,7 +9,8 @@
 // before it from that in the `window_frames` after it (the largest between-window difference of
 // the means, weighted as a two-sample statistic). The motion field's statistics (pan, tilt,
 // zoom, roll, parallax) and the subject's size and orientation were tried as well and placed the
-// cut worse (tools/imitation/README.md, "Mixed demos").
+// cut worse (tools/imitation/README.md, "Mixed demos"). The same statistic also pays towards a
+// cut where the network's verdicts on the two sides differ (framing_change_score).
 
 #include <cstddef>
 #include <vector>
@@ -30,13 +31,14 @@ struct FramingCutParams {
 // `search_frames` of `cut`, where the shot changes; `cut` itself where that range is empty. Windows
 // never reach before `lo` or after `hi`. Throws std::invalid_argument when fg holds fewer than
 // `frames` frames, lo >= hi or hi >= frames.
-// How strongly the framing changes at frame `f`: the two-sample statistic of the subject's
-// position in the `window_frames` before f against those from f on (windows clipped to [lo, hi]),
-// in squared median absolute deviations. 0 where a window is empty. Same preconditions as below.
-double framing_change_score(const std::vector<float>& fg, std::size_t frames, std::size_t f, std::size_t lo,
-                            std::size_t hi, const FramingCutParams& params = {});
-
 std::size_t refine_cut_by_framing(const std::vector<float>& fg, std::size_t frames, std::size_t cut, std::size_t lo,
                                   std::size_t hi, const FramingCutParams& params = {});
+
+// How strongly the framing changes at frame `f`: the statistic the move above maximises, the
+// subject's position in the `window_frames` before f against those from f on (windows clipped to
+// [lo, hi]), in squared median absolute deviations; 0 where f is not in [lo + 1, hi]. The
+// segmentation's cut bonus reads it (demo_segmentation.hpp). Throws as refine_cut_by_framing.
+double framing_change_score(const std::vector<float>& fg, std::size_t frames, std::size_t f, std::size_t lo,
+                            std::size_t hi, const FramingCutParams& params = {});
 
 }  // namespace imitfilm::imitation
