@@ -81,16 +81,17 @@ TEST(FramingCut, IMT058_BadInputThrows) {
 }
 
 // The score the segmentation's cut bonus reads: largest at the blend's centre, near 0 far from any
-// change, 0 at the range's first frame (no window before it), same preconditions as the move.
+// change, 0 at frame 0 (no window before it) and past the end; too few features throw.
 TEST(FramingCut, IMT060_ChangeScorePeaksWhereTheFramingChanges) {
   const auto fg = framing(50, 0.3, 0.5, 0.7, 0.4);
-  const std::size_t hi = kFrames - 1;
-  const double at = framing_change_score(fg, kFrames, 50, 0, hi);
-  EXPECT_GT(at, 50.0);  // past the segmentation's threshold
-  for (std::size_t f : {30u, 40u, 60u, 70u}) EXPECT_LT(framing_change_score(fg, kFrames, f, 0, hi), at) << f;
-  EXPECT_LT(framing_change_score(fg, kFrames, 110, 0, hi), 1.0);
-  EXPECT_EQ(framing_change_score(fg, kFrames, 0, 0, hi), 0.0);
-  EXPECT_THROW(framing_change_score(fg, kFrames + 1, 50, 0, 100), std::invalid_argument);
+  const std::vector<double> s = framing_change_scores(fg, kFrames, {50, 30, 40, 60, 70, 110, 0, kFrames});
+  ASSERT_EQ(s.size(), 8u);
+  EXPECT_GT(s[0], 50.0);  // past the segmentation's threshold
+  for (std::size_t k = 1; k <= 4; ++k) EXPECT_LT(s[k], s[0]) << k;
+  EXPECT_LT(s[5], 1.0);
+  EXPECT_EQ(s[6], 0.0);
+  EXPECT_EQ(s[7], 0.0);
+  EXPECT_THROW(framing_change_scores(fg, kFrames + 1, {50}), std::invalid_argument);
 }
 
 }  // namespace

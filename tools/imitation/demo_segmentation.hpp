@@ -64,7 +64,7 @@ struct DemoSegmentation {
 // Throws std::invalid_argument for a table whose size is not n * n or n == 0, or a framing score
 // that is not n long.
 // framing_score (optional, n entries): how strongly the subject's on-screen position changes where
-// snippet i starts (framing_cut.hpp, framing_change_score). Where it passes `framing_threshold`
+// snippet i starts (framing_cut.hpp, framing_change_scores). Where it passes `framing_threshold`
 // and the network reads the snippets just before and just after as different styles, a cut there
 // gains framing_per_unit x (score - threshold), at most `framing_cap`.
 DemoSegmentation segment_by_change_points(const PrefixTable& table, const ChangePointParams& params = {},

@@ -64,11 +64,16 @@ void check(const std::vector<float>& fg, std::size_t frames, std::size_t lo, std
 }
 }  // namespace
 
-double framing_change_score(const std::vector<float>& fg, std::size_t frames, std::size_t f, std::size_t lo,
-                            std::size_t hi, const FramingCutParams& params) {
-  check(fg, frames, lo, hi);
-  if (params.window_frames == 0 || f <= lo || f > hi) return 0.0;
-  return score_at(fg, position_scales(fg, frames), f, lo, hi, params.window_frames);
+std::vector<double> framing_change_scores(const std::vector<float>& fg, std::size_t frames,
+                                          const std::vector<std::size_t>& at, const FramingCutParams& params) {
+  check(fg, frames, 0, frames > 0 ? frames - 1 : 0);
+  std::vector<double> scores(at.size(), 0.0);
+  if (params.window_frames == 0) return scores;
+  const Scales sc = position_scales(fg, frames);
+  for (std::size_t k = 0; k < at.size(); ++k) {  // bounded: one score per requested frame
+    if (at[k] > 0 && at[k] < frames) scores[k] = score_at(fg, sc, at[k], 0, frames - 1, params.window_frames);
+  }
+  return scores;
 }
 
 std::size_t refine_cut_by_framing(const std::vector<float>& fg, std::size_t frames, std::size_t cut, std::size_t lo,

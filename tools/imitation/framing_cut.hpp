@@ -10,7 +10,7 @@
 // the means, weighted as a two-sample statistic). The motion field's statistics (pan, tilt,
 // zoom, roll, parallax) and the subject's size and orientation were tried as well and placed the
 // cut worse (tools/imitation/README.md, "Mixed demos"). The same statistic also pays towards a
-// cut where the network's verdicts on the two sides differ (framing_change_score).
+// cut where the network's verdicts on the two sides differ (framing_change_scores).
 
 #include <cstddef>
 #include <vector>
@@ -34,11 +34,12 @@ struct FramingCutParams {
 std::size_t refine_cut_by_framing(const std::vector<float>& fg, std::size_t frames, std::size_t cut, std::size_t lo,
                                   std::size_t hi, const FramingCutParams& params = {});
 
-// How strongly the framing changes at frame `f`: the statistic the move above maximises, the
-// subject's position in the `window_frames` before f against those from f on (windows clipped to
-// [lo, hi]), in squared median absolute deviations; 0 where f is not in [lo + 1, hi]. The
-// segmentation's cut bonus reads it (demo_segmentation.hpp). Throws as refine_cut_by_framing.
-double framing_change_score(const std::vector<float>& fg, std::size_t frames, std::size_t f, std::size_t lo,
-                            std::size_t hi, const FramingCutParams& params = {});
+// How strongly the framing changes at each frame of `at`: the statistic the move above maximises,
+// the subject's position in the `window_frames` before the frame against those from it on (windows
+// within the demo), in squared median absolute deviations; 0 at frame 0 or past the last frame. The
+// segmentation's cut bonus reads it (demo_segmentation.hpp). The position scales are computed once
+// for all frames. Throws std::invalid_argument when fg holds fewer than `frames` frames or frames < 2.
+std::vector<double> framing_change_scores(const std::vector<float>& fg, std::size_t frames,
+                                          const std::vector<std::size_t>& at, const FramingCutParams& params = {});
 
 }  // namespace imitfilm::imitation

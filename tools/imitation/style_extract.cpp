@@ -105,10 +105,9 @@ StyleExtraction classify_features(const std::vector<float>& fg, const std::vecto
       }
     }
     // The framing evidence where each snippet starts (framing_cut.hpp), for the cut bonus.
-    std::vector<double> framing(n, 0.0);
-    for (std::size_t i = 1; i < n; ++i) {
-      framing[i] = framing_change_score(fg, static_cast<std::size_t>(frames), i * kStride, 0, static_cast<std::size_t>(frames) - 1);
-    }
+    std::vector<std::size_t> snippet_starts(n);
+    for (std::size_t i = 0; i < n; ++i) snippet_starts[i] = i * kStride;
+    const std::vector<double> framing = framing_change_scores(fg, static_cast<std::size_t>(frames), snippet_starts);
     const DemoSegmentation ds = segment_by_change_points(table, {}, &framing);
     starts = ds.starts;
     // Then each cut to the frame where the framing changes (framing_cut.hpp), never closer than a
