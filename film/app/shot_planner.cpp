@@ -51,6 +51,22 @@ void keep_viewpoint(const PlannerConfig& planner, const CameraPose& pose, Vec3 q
   move_within_step(planner, pose, Vec3{q.x + h * rt::det::cos(b), q.y + h * rt::det::sin(b), wp.position_m.z}, wp);
 }
 
+// The damped approach (shot_planner.hpp, approach_gain): the waypoint's horizontal distance from the
+// subject's predicted centre q becomes the drone's distance from where the subject is now, plus
+// `gain` of the way to the distance the waypoint has; its bearing from q and its height stay.
+void approach_gently(const PlannerConfig& planner, const CameraPose& pose, Vec3 q, const Vec3* velocity, double gain,
+                     Waypoint& wp) {
+  if (!(gain > 0.0 && gain < 1.0)) return;
+  Vec3 now = q;  // where the subject is now: q less the motion it is predicted to make in the step
+  if (velocity != nullptr && finite(*velocity)) now = q - planner.step_s * *velocity;
+  const Vec3 r{wp.position_m.x - q.x, wp.position_m.y - q.y, 0.0};
+  const double h_wp = horizontal_norm(r);
+  const double h_now = horizontal_norm(Vec3{pose.position_m.x - now.x, pose.position_m.y - now.y, 0.0});
+  if (!(h_wp > 0.5) || !finite(h_wp) || !finite(h_now)) return;  // over the subject: no bearing to keep
+  const double h = h_now + gain * (h_wp - h_now);
+  move_within_step(planner, pose, Vec3{q.x + r.x * (h / h_wp), q.y + r.y * (h / h_wp), wp.position_m.z}, wp);
+}
+
 // The subject's horizontal offset from the line of the step (pose -> waypoint), while the drone moves
 // and the subject is ahead on that line; false when not moving, passed, or no usable estimate.
 bool offset_from_line_ahead(const CameraPose& pose, Vec3 q, const Waypoint& wp, Vec3& lateral) {
@@ -228,7 +244,7 @@ Action sanitize_action(const float next[7]) {
 
 Waypoint plan_next_waypoint(const FilmConfig& config, const PlannerConfig& planner, const CameraPose& pose, Vec3 q,
                             const Action* action, PlanRules rules, const Viewpoint* viewpoint, HeldLine* line,
-                            bool subject_seen, HeldOrbit* orbit) {
+                            bool subject_seen, HeldOrbit* orbit, const Vec3* subject_velocity_m_s) {
   // Not seen: hold and look where the subject should be (rules.reacquire), as before the first action.
   if (!subject_seen && rules.reacquire) action = nullptr;
   PlannerConfig paced = planner;
@@ -246,6 +262,7 @@ Waypoint plan_next_waypoint(const FilmConfig& config, const PlannerConfig& plann
     hold_line(pose, q, paced.max_speed_m_s * paced.step_s, *line, wp);
   if (action != nullptr && rules.hold_orbit && orbit != nullptr) hold_orbit(planner, pose, q, *orbit, wp);
   if (action != nullptr && rules.keep_distance) keep_distance(planner, pose, q, wp);
+  if (action != nullptr) approach_gently(planner, pose, q, subject_velocity_m_s, rules.approach_gain, wp);
   if (action != nullptr && rules.keep_viewpoint && viewpoint != nullptr)
     keep_viewpoint(planner, pose, q, *viewpoint, rules.viewpoint_gain, wp);
   if (action != nullptr && rules.aim_at_subject) aim_at_subject(planner, pose, q, wp);
@@ -254,8 +271,8 @@ Waypoint plan_next_waypoint(const FilmConfig& config, const PlannerConfig& plann
   // Framing assist: the network's w turns the camera as the demo's camera turned; this keeps the
   // subject in the picture against the drift that an open-loop w accumulates.
   if (action != nullptr && !rules.framing_assist) return wp;
-  const double gain = action != nullptr ? config.framing_gain : 1.0;
-  const double db = config.framing_dead_band_rad;
+  const double gain = action == nullptr ? 1.0 : (rules.tight_framing ? kTightFramingGain : config.framing_gain);
+  const double db = rules.tight_framing ? kTightFramingDeadBandRad : config.framing_dead_band_rad;
   const Vec3 d = q - wp.position_m;
   if (!(horizontal_norm(d) > 0.5)) return wp;  // overhead: the bearing is meaningless
   const double bearing = rt::det::atan2(d.y, d.x);
@@ -294,6 +311,10 @@ PlanRules plan_rules_for(Style style) {
     r.pace_m_s = kFlyByPace;
   }
   if (style == Style::kFollow || style == Style::kSuperDolly) r.keep_viewpoint = true;
+  if (style == Style::kFollow) {
+    r.approach_gain = kFollowApproachGain;
+    r.tight_framing = true;
+  }
   if (style == Style::kSuperDolly) {
     r.retreat_only = true;
     r.viewpoint_gain = kSuperDollyViewpointGain;

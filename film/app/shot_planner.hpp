@@ -34,6 +34,20 @@ Action sanitize_action(const float next[7]);
 //    (kSuperDollyViewpointGain): ahead of a subject that turns, at kViewpointGain it lagged so far
 //    that the subject faced the camera in only 74 % of the frames of two flights (the style wants
 //    80 %); a follow at 0.4-0.6 moved one flight of 20 either way.
+//  - approach_gain (follow, kFollowApproachGain): the ray search puts the waypoint at the network's
+//    distance in one step, and with the drone's velocity loop lagging (the M100's time constant is
+//    about 0.5 s) that loop rang: follows surged and stopped every 2.5-3 s (0.2 to 4.3 m/s behind a
+//    subject walking at 1.5 m/s) and the distance swung by more than the quarter of its median the
+//    style allows in 14 of 40 flights. The waypoint's horizontal distance from the subject is set
+//    to the distance from where the subject is now (its predicted centre less its velocity times
+//    the step; the velocity is what the subject filter says, so the drone keeps pace with it) plus
+//    this share of the way to the distance the ray search chose. 0 (or anything outside (0, 1))
+//    leaves the ray search's distance.
+//  - tight_framing (follow): a follow's camera looks where the subject walks, which from behind is
+//    at the subject; the framing assist's default (FilmConfig framing_gain 0.5 beyond a 0.1 rad
+//    dead band) left the camera 10-30 degrees behind the subject's bearing in turns, and the
+//    judge's 45-degree heading limit failed. This corrects kTightFramingGain of the error beyond
+//    kTightFramingDeadBandRad instead (once there is an action; before it the gain is 1 as always).
 //  - aim_at_subject (fly-through): the camera does not turn, and the network's v in that fixed
 //    frame hardly steers towards where a walking subject will be (flights passed it 3-8 m to the
 //    side). While the subject is ahead, the waypoint moves sideways by kAimGain of the subject's
@@ -103,7 +117,14 @@ struct PlanRules {
   bool hold_orbit = false;
   bool reacquire = true;
   double pace_m_s = 0.0;
+  double approach_gain = 0.0;  // (0, 1); anything else leaves the ray search's distance
+  bool tight_framing = false;
 };
+// The approach (approach_gain above; film/app/README.md, "Per-style rules", has the measurements):
+// a quarter of the distance error per waypoint, damped against the drone's velocity lag.
+inline constexpr double kFollowApproachGain = 0.25;
+inline constexpr double kTightFramingGain = 0.8;
+inline constexpr double kTightFramingDeadBandRad = 0.05;
 inline constexpr double kAimGain = 0.3;
 // Outside the supervisor's keep-out (SafetyLimits: 3 m, 2 m above the head) with a margin, so that
 // the planner, not the supervisor, decides the pass.
@@ -165,20 +186,24 @@ struct Viewpoint {
 // The next waypoint: plan_waypoint() along the action (or, before the first action, hold the
 // current position), within rules.pace_m_s (slower before a held line's pass), then, once there is
 // an action, the held line (rules.hold_line, with `line`), the held orbit (rules.hold_orbit, with
-// `orbit`), distance keeping (rules.keep_distance),
+// `orbit`), distance keeping (rules.keep_distance), the damped approach (rules.approach_gain),
 // viewpoint keeping (rules.keep_viewpoint), aiming (rules.aim_at_subject), passing over
-// (rules.pass_over) and retreating (rules.retreat_only), then
-// the framing assist: `gain` (config.framing_gain once there is an action, 1 before) of the
-// subject's bearing and elevation error beyond the dead band is corrected; before the first action it always runs, with
-// rules.framing_assist false it does not once there is an action. A subject that is not seen
-// this frame (`subject_seen` false) with rules.reacquire is planned for as before the first action.
+// (rules.pass_over) and retreating (rules.retreat_only), then the framing assist: `gain` of the
+// subject's bearing and elevation error beyond the dead band is corrected (once there is an action
+// config.framing_gain beyond config.framing_dead_band_rad, or with rules.tight_framing
+// kTightFramingGain beyond kTightFramingDeadBandRad; before it a gain of 1). Before the first action
+// the assist always runs; with rules.framing_assist false it does not once there is an action. A
+// subject that is not seen this frame (`subject_seen` false) with rules.reacquire is planned for as
+// before the first action.
 // `subject_centre_m` is the predicted centre of the subject at the waypoint's due time.
 // `viewpoint` (with rules.keep_viewpoint, once there is an action) is null when the subject's
 // heading or the demo's viewpoint is unknown; `line` (`orbit`) null means no line (circle) is held.
+// `subject_velocity_m_s` (the subject filter's; null or non-finite: unknown, taken as standing
+// still) is what rules.approach_gain feeds forward.
 Waypoint plan_next_waypoint(const FilmConfig& config, const PlannerConfig& planner, const CameraPose& pose,
                             Vec3 subject_centre_m, const Action* action, PlanRules rules = {},
                             const Viewpoint* viewpoint = nullptr, HeldLine* line = nullptr, bool subject_seen = true,
-                            HeldOrbit* orbit = nullptr);
+                            HeldOrbit* orbit = nullptr, const Vec3* subject_velocity_m_s = nullptr);
 
 // The on-screen height the planner flies for the network's s: within the range the demo's subject
 // took (style file framing_range, 10th..90th percentile, widened by 15 %), or within 15 % of its

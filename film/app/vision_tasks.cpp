@@ -298,7 +298,8 @@ void CameraMotionTask::run(rt::TaskContext& ctx) {
     a.held_orbit_.segment_s = seg.duration_s;  // a held orbit sweeps at least kOrbitMinSweepRad in it
     const Waypoint wp =
         plan_next_waypoint(a.config_, a.planner_, pose, q, a.have_action_ ? &a.action_ : nullptr, rules,
-                           have_viewpoint ? &viewpoint : nullptr, &a.held_line_, visible, &a.held_orbit_);
+                           have_viewpoint ? &viewpoint : nullptr, &a.held_line_, visible, &a.held_orbit_,
+                           &o.subject_velocity_m_s);
     o.waypoint = wp;
     o.have_waypoint = true;
     o.action = a.have_action_ ? a.action_ : Action{};

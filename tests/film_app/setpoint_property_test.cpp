@@ -128,6 +128,9 @@ TEST(SetpointProperty, FAPP021_WaypointIsFiniteForAnyActionAndSubjectCentre) {
     rules.hold_orbit = g.chance(0.5);
     rules.reacquire = g.chance(0.7);
     rules.pace_m_s = g.chance(0.5) ? g.wild(g.uni(-2.0, 12.0)) : 0.0;
+    rules.approach_gain = g.chance(0.5) ? g.wild(g.uni(-0.5, 1.5)) : 0.0;
+    rules.tight_framing = g.chance(0.5);
+    const Vec3 subject_velocity{g.wild(g.uni(-3, 3)), g.wild(g.uni(-3, 3)), g.wild(g.uni(-1, 1))};
     const bool seen = g.chance(0.8);
     const Viewpoint vp{g.wild(g.uni(-10, 10)), g.wild(g.uni(-kPi, kPi))};
     HeldLine line;  // unset, or held along a random horizontal direction, with wild aiming inputs
@@ -152,7 +155,8 @@ TEST(SetpointProperty, FAPP021_WaypointIsFiniteForAnyActionAndSubjectCentre) {
     const bool was_set = orbit.set;
     const Waypoint wp = plan_next_waypoint(config, planner, pose, q, with_action ? &act : nullptr, rules,
                                            g.chance(0.8) ? &vp : nullptr, g.chance(0.8) ? &line : nullptr, seen,
-                                           g.chance(0.8) ? &orbit : nullptr);
+                                           g.chance(0.8) ? &orbit : nullptr,
+                                           g.chance(0.8) ? &subject_velocity : nullptr);
     ASSERT_TRUE(!line.set || (finite(line.direction) && std::fabs(norm(line.direction) - 1.0) < 1e-9)) << "case " << i;
     // A circle fixed here has a finite radius within its limits, a finite height and rate.
     ASSERT_TRUE(was_set || !orbit.set ||
@@ -562,6 +566,100 @@ TEST(SetpointProperty, FAPP039_FollowAndSuperDollyTurnTowardsTheDemosViewpoint) 
     const Waypoint wp = plan_next_waypoint(config, planner, pose, q, &act, rules, &behind);
     EXPECT_DOUBLE_EQ(wp.position_m.x, pose.position_m.x) << to_string(style);
   }
+}
+
+// A follow approaches its distance gently (approach_gain): the waypoint's horizontal distance from
+// the predicted subject is the drone's distance from where the subject is now plus the rule's share
+// of the way to the ray search's distance, on the ray search's bearing and height. With the subject
+// walking away, the drone's distance is measured from its place now, so a drone at the right
+// distance keeps pace; an unknown velocity counts as standing still; a gain outside (0, 1) and the
+// other styles leave the ray search's waypoint.
+TEST(SetpointProperty, FAPP049_AFollowApproachesItsDistanceGently) {
+  PlannerConfig planner{};
+  planner.step_s = 0.5;
+  static FilmConfig config;
+  config = FilmConfig{};
+  const CameraPose pose{Vec3{0.0, -11.0, 4.0}, kPi / 2, -0.3};  // south of the subject, looking north
+  const Vec3 q{0.5, 0.0, 0.9};                                   // predicted centre at the due time
+  const float raw[7] = {0.0f, 0.0f, 0.0f, 1.0f, 0.0f, 0.0f, 0.2f};  // forward, subject 0.2 tall (~6.8 m)
+  const Action act = sanitize_action(raw);
+  const auto h = [&](Vec3 p, Vec3 c) { return std::hypot(p.x - c.x, p.y - c.y); };
+  PlanRules rules = plan_rules_for(Style::kFollow);
+  ASSERT_DOUBLE_EQ(rules.approach_gain, kFollowApproachGain);
+  PlanRules ray_rules = rules;
+  ray_rules.approach_gain = 0.0;
+  const Waypoint ray = plan_next_waypoint(config, planner, pose, q, &act, ray_rules);
+  ASSERT_TRUE(ray.moved);
+  ASSERT_LT(h(ray.position_m, q), h(pose.position_m, q) - 1.0);  // the ray search closes in by metres
+  const double ray_bearing = std::atan2(ray.position_m.y - q.y, ray.position_m.x - q.x);
+  const Vec3 walking{0.0, 1.5, 0.0};  // north, away from the drone
+  const Vec3 nan3{std::numeric_limits<double>::quiet_NaN(), 0.0, 0.0};
+  struct Case {
+    const Vec3* velocity;
+    Vec3 now;  // where the subject is now
+  } cases[] = {{nullptr, q}, {&nan3, q}, {&walking, q - planner.step_s * walking}};
+  for (const Case& c : cases) {
+    const Waypoint wp = plan_next_waypoint(config, planner, pose, q, &act, rules, nullptr, nullptr, true, nullptr,
+                                           c.velocity);
+    const double h_now = h(pose.position_m, c.now);
+    EXPECT_NEAR(h(wp.position_m, q), h_now + kFollowApproachGain * (h(ray.position_m, q) - h_now), 1e-9);
+    EXPECT_NEAR(std::atan2(wp.position_m.y - q.y, wp.position_m.x - q.x), ray_bearing, 1e-9);
+    EXPECT_DOUBLE_EQ(wp.position_m.z, ray.position_m.z);
+    EXPECT_DOUBLE_EQ(wp.yaw_rad, ray.yaw_rad);  // the camera is still framed towards the subject
+    EXPECT_LE(norm(wp.position_m - pose.position_m), planner.max_speed_m_s * planner.step_s + 1e-9);
+  }
+  // A drone at about the ray search's distance from where the walking subject is now keeps pace: it
+  // moves at least the subject's step (measured from the predicted centre instead, it would lag).
+  const Vec3 now = q - planner.step_s * walking;
+  const CameraPose at_distance{Vec3{0.0, now.y - h(ray.position_m, q), 4.0}, kPi / 2, -0.3};
+  const Waypoint ray2 = plan_next_waypoint(config, planner, at_distance, q, &act, ray_rules);
+  const Waypoint kept = plan_next_waypoint(config, planner, at_distance, q, &act, rules, nullptr, nullptr, true,
+                                           nullptr, &walking);
+  const double h_now2 = h(at_distance.position_m, now);
+  EXPECT_NEAR(h(kept.position_m, q), h_now2 + kFollowApproachGain * (h(ray2.position_m, q) - h_now2), 1e-9);
+  EXPECT_GE(kept.position_m.y - at_distance.position_m.y, planner.step_s * walking.y);
+  // Not a share of the way: the ray search's waypoint, as in every other style.
+  for (double g : {0.0, 1.0, -0.5, 2.0, std::numeric_limits<double>::quiet_NaN()}) {
+    PlanRules odd = rules;
+    odd.approach_gain = g;
+    const Waypoint wp = plan_next_waypoint(config, planner, pose, q, &act, odd, nullptr, nullptr, true, nullptr, &walking);
+    EXPECT_DOUBLE_EQ(wp.position_m.x, ray.position_m.x) << g;
+    EXPECT_DOUBLE_EQ(wp.position_m.y, ray.position_m.y) << g;
+  }
+  for (Style style : {Style::kFlyBy, Style::kFlyThrough, Style::kOrbiting, Style::kSuperDolly})
+    EXPECT_DOUBLE_EQ(plan_rules_for(style).approach_gain, 0.0) << to_string(style);
+}
+
+// A follow frames tighter (tight_framing): kTightFramingGain of the subject's bearing error beyond
+// kTightFramingDeadBandRad, against the config's gain beyond its dead band in the other styles;
+// before the first action both turn all the way beyond the dead band.
+TEST(SetpointProperty, FAPP050_AFollowFramesTighter) {
+  PlannerConfig planner{};
+  planner.step_s = 0.5;
+  static FilmConfig config;
+  config = FilmConfig{};
+  config.framing_gain = 0.5;
+  config.framing_dead_band_rad = 0.10;
+  const CameraPose pose{Vec3{0.0, 0.0, 1.8}, 0.0, 0.0};
+  const double off = 0.4;  // the subject 0.4 rad to the left, at the camera's height
+  const Vec3 q{10.0 * std::cos(off), 10.0 * std::sin(off), 1.8};
+  const float raw[7] = {0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f};  // no motion, no turn of its own
+  const Action act = sanitize_action(raw);
+  PlanRules follow = plan_rules_for(Style::kFollow);
+  ASSERT_TRUE(follow.tight_framing);
+  follow.keep_distance = false;  // the framing alone: the waypoint stays where the camera is
+  follow.approach_gain = 0.0;
+  const Waypoint tight = plan_next_waypoint(config, planner, pose, q, &act, follow);
+  EXPECT_NEAR(tight.yaw_rad, kTightFramingGain * (off - kTightFramingDeadBandRad), 1e-9);
+  PlanRules loose = follow;
+  loose.tight_framing = false;
+  const Waypoint plain = plan_next_waypoint(config, planner, pose, q, &act, loose);
+  EXPECT_NEAR(plain.yaw_rad, config.framing_gain * (off - config.framing_dead_band_rad), 1e-9);
+  // Before the first action: the whole error beyond the style's dead band.
+  EXPECT_NEAR(plan_next_waypoint(config, planner, pose, q, nullptr, follow).yaw_rad, off - kTightFramingDeadBandRad, 1e-9);
+  EXPECT_NEAR(plan_next_waypoint(config, planner, pose, q, nullptr, loose).yaw_rad, off - config.framing_dead_band_rad, 1e-9);
+  for (Style style : {Style::kFlyBy, Style::kFlyThrough, Style::kOrbiting, Style::kSuperDolly})
+    EXPECT_FALSE(plan_rules_for(style).tight_framing) << to_string(style);
 }
 
 TEST(SetpointProperty, FAPP022_RandomNanAndInfiniteNetworkOutputsNeverLeaveTheRuntimeOutOfLimits) {
