@@ -37,12 +37,12 @@ Action sanitize_action(const float next[7]);
 //  - approach_gain (follow, kFollowApproachGain): the ray search puts the waypoint at the network's
 //    distance in one step, and with the drone's velocity loop lagging (the M100's time constant is
 //    about 0.5 s) that loop rang: follows surged and stopped every 2.5-3 s (0.2 to 4.3 m/s behind a
-//    subject walking at 1.5 m/s) and the distance swung by more than the quarter of its median the
-//    style allows in 14 of 40 flights. The waypoint's horizontal distance from the subject is set
-//    to the distance from where the subject is now (its predicted centre less its velocity times
-//    the step; the velocity is what the subject filter says, so the drone keeps pace with it) plus
-//    this share of the way to the distance the ray search chose. 0 (or anything outside (0, 1))
-//    leaves the ray search's distance.
+//    subject walking at 1.0-1.6 m/s) and the distance swung by more than the quarter of its median
+//    the style allows in 17 of 80 flights. The waypoint's horizontal distance from the subject is
+//    set to the drone's distance from where the subject is now (its predicted centre less its
+//    velocity times the step; the velocity is the subject filter's, so a drone at the distance
+//    keeps pace) plus this share of the way to the distance the ray search chose. 0 (or anything
+//    outside (0, 1)) leaves the ray search's distance.
 //  - tight_framing (follow): a follow's camera looks where the subject walks, which from behind is
 //    at the subject; the framing assist's default (FilmConfig framing_gain 0.5 beyond a 0.1 rad
 //    dead band) left the camera 10-30 degrees behind the subject's bearing in turns, and the
