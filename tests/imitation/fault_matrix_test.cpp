@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <initializer_list>
 #include <string>
 #include <vector>
 
@@ -89,6 +90,23 @@ std::vector<std::uint8_t>* FaultMatrix::style_ = nullptr;
 
 bool has_state(const FlightResult& r, SafetyState s) { return find_transition(r, s) != nullptr; }
 
+// The faults that end the shot: the first kEnded at or after `from_s` has one of `reasons` and comes
+// no later than `latest_s`, and the flight finishes ended. Returns it, or nullptr after a failure.
+const SafetyTransition* expect_shot_ended(const FlightResult& r, std::initializer_list<SafetyReason> reasons,
+                                          double from_s, double latest_s) {
+  const SafetyTransition* end = find_transition(r, SafetyState::kEnded, from_s);
+  if (end == nullptr) {
+    ADD_FAILURE() << "the shot never ended\n" << describe(r);
+    return nullptr;
+  }
+  bool expected_reason = false;
+  for (SafetyReason want : reasons) expected_reason = expected_reason || end->reason == want;
+  EXPECT_TRUE(expected_reason) << "ended for " << film::to_string(end->reason) << "\n" << describe(r);
+  EXPECT_LE(end->t_s, latest_s) << describe(r);
+  EXPECT_EQ(r.final_state, SafetyState::kEnded) << describe(r);
+  return end;
+}
+
 // The control: without faults the shot stays active, so every transition below is the fault's.
 TEST_F(FaultMatrix, NoFaultStaysActive) {
   const FlightResult r = fly_with({}, 8.0, "none");
@@ -120,13 +138,10 @@ TEST_F(FaultMatrix, SubjectHiddenLongEndsTheShot) {
   const FlightResult r = fly_with({{FaultKind::kSubjectHidden, kFaultAtS, 6.0, 0.0}}, 9.0, "hidden-long");
   const SafetyTransition* hover = find_transition(r, SafetyState::kHover, kFaultAtS);
   ASSERT_NE(hover, nullptr) << describe(r);
-  const SafetyTransition* end = find_transition(r, SafetyState::kEnded, kFaultAtS);
-  ASSERT_NE(end, nullptr) << describe(r);
-  EXPECT_EQ(end->reason, SafetyReason::kSubjectLostTooLong) << describe(r);
+  const SafetyTransition* end = expect_shot_ended(r, {SafetyReason::kSubjectLostTooLong}, kFaultAtS, kFaultAtS + 5.7);
+  ASSERT_NE(end, nullptr);
   EXPECT_GE(end->t_s, kFaultAtS + 4.7) << describe(r);
-  EXPECT_LE(end->t_s, kFaultAtS + 5.7) << describe(r);
   EXPECT_GT(end->t_s, hover->t_s);
-  EXPECT_EQ(r.final_state, SafetyState::kEnded) << describe(r);
 }
 
 // IMT-003: telemetry silent 0.5 s -> silent after 200 ms, hold when it returns, until resumed.
@@ -179,31 +194,19 @@ TEST_F(FaultMatrix, DisconnectSilencesThenHolds) {
 // IMT-005: the flight controller takes control authority away (push 0x02/0x01).
 TEST_F(FaultMatrix, AuthorityTakenEndsTheShot) {
   const FlightResult r = fly_with({{FaultKind::kAuthorityTaken, kFaultAtS, 0.0, 0.0}}, 5.0, "authority");
-  const SafetyTransition* end = find_transition(r, SafetyState::kEnded, kFaultAtS);
-  ASSERT_NE(end, nullptr) << describe(r);
-  EXPECT_EQ(end->reason, SafetyReason::kAuthorityLost) << describe(r);
-  EXPECT_LE(end->t_s, kFaultAtS + 1.0) << describe(r);
-  EXPECT_EQ(r.final_state, SafetyState::kEnded) << describe(r);
+  expect_shot_ended(r, {SafetyReason::kAuthorityLost}, kFaultAtS, kFaultAtS + 1.0);
 }
 
 // IMT-006: the RC mode switch leaves F (the FC takes authority too): whichever the runtime sees first.
 TEST_F(FaultMatrix, RcModePEndsTheShot) {
   const FlightResult r = fly_with({{FaultKind::kRcModeP, kFaultAtS, 0.0, 0.0}}, 5.0, "rc-p");
-  const SafetyTransition* end = find_transition(r, SafetyState::kEnded, kFaultAtS);
-  ASSERT_NE(end, nullptr) << describe(r);
-  EXPECT_TRUE(end->reason == SafetyReason::kAuthorityLost || end->reason == SafetyReason::kRcNotInFMode) << describe(r);
-  EXPECT_LE(end->t_s, kFaultAtS + 1.0) << describe(r);
-  EXPECT_EQ(r.final_state, SafetyState::kEnded) << describe(r);
+  expect_shot_ended(r, {SafetyReason::kAuthorityLost, SafetyReason::kRcNotInFMode}, kFaultAtS, kFaultAtS + 1.0);
 }
 
 // IMT-007: battery at 15 % (limit 20 %).
 TEST_F(FaultMatrix, BatteryLowEndsTheShot) {
   const FlightResult r = fly_with({{FaultKind::kBatteryLow, kFaultAtS, 0.0, 0.0}}, 5.0, "battery");
-  const SafetyTransition* end = find_transition(r, SafetyState::kEnded, kFaultAtS);
-  ASSERT_NE(end, nullptr) << describe(r);
-  EXPECT_EQ(end->reason, SafetyReason::kBatteryLow) << describe(r);
-  EXPECT_LE(end->t_s, kFaultAtS + 2.0) << describe(r);
-  EXPECT_EQ(r.final_state, SafetyState::kEnded) << describe(r);
+  expect_shot_ended(r, {SafetyReason::kBatteryLow}, kFaultAtS, kFaultAtS + 2.0);
 }
 
 // IMT-008: the snippet embedding (task 8) overruns its 250 ms deadline on every job (300 ms each):
@@ -211,34 +214,24 @@ TEST_F(FaultMatrix, BatteryLowEndsTheShot) {
 TEST_F(FaultMatrix, TwoMissedVisionDeadlinesEndTheShot) {
   const FlightResult r = fly_with({}, 5.0, "vision-overrun", 8, 1, 300000);
   EXPECT_GE(r.deadline_misses, 2u) << describe(r);
-  const SafetyTransition* end = find_transition(r, SafetyState::kEnded);
-  ASSERT_NE(end, nullptr) << describe(r);
-  EXPECT_EQ(end->reason, SafetyReason::kVisionDeadlinesMissed) << describe(r);
-  EXPECT_LE(end->t_s, 1.5) << describe(r);
+  const SafetyTransition* end = expect_shot_ended(r, {SafetyReason::kVisionDeadlinesMissed}, 0.0, 1.5);
+  ASSERT_NE(end, nullptr);
   EXPECT_GT(end->t_s, flying_s_) << "the shot must end in flight\n" << describe(r);
-  EXPECT_EQ(r.final_state, SafetyState::kEnded) << describe(r);
 }
 
 // IMT-008b: the action network (task 9) takes 600 ms a job: no vision output for two deadlines.
 TEST_F(FaultMatrix, VisionStalledTwoPeriodsEndsTheShot) {
   const FlightResult r = fly_with({}, 5.0, "vision-stall", 9, 1, 600000);
   EXPECT_GE(r.deadline_misses, 2u) << describe(r);
-  const SafetyTransition* end = find_transition(r, SafetyState::kEnded);
-  ASSERT_NE(end, nullptr) << describe(r);
-  EXPECT_EQ(end->reason, SafetyReason::kVisionDeadlinesMissed) << describe(r);
-  EXPECT_LE(end->t_s, 1.5) << describe(r);
+  const SafetyTransition* end = expect_shot_ended(r, {SafetyReason::kVisionDeadlinesMissed}, 0.0, 1.5);
+  ASSERT_NE(end, nullptr);
   EXPECT_GT(end->t_s, flying_s_) << "the shot must end in flight\n" << describe(r);
-  EXPECT_EQ(r.final_state, SafetyState::kEnded) << describe(r);
 }
 
 // IMT-009: the operator ends the shot.
 TEST_F(FaultMatrix, OperatorEndEndsTheShot) {
   const FlightResult r = fly_with({{FaultKind::kOperatorEnd, kFaultAtS, 0.0, 0.0}}, 5.0, "operator-end");
-  const SafetyTransition* end = find_transition(r, SafetyState::kEnded, kFaultAtS);
-  ASSERT_NE(end, nullptr) << describe(r);
-  EXPECT_EQ(end->reason, SafetyReason::kOperatorEnd) << describe(r);
-  EXPECT_LE(end->t_s, kFaultAtS + 0.5) << describe(r);
-  EXPECT_EQ(r.final_state, SafetyState::kEnded) << describe(r);
+  expect_shot_ended(r, {SafetyReason::kOperatorEnd}, kFaultAtS, kFaultAtS + 0.5);
 }
 
 // IMT-010: 1 % of the FC's bytes corrupted for 3 s: the link's CRCs drop the bad frames, telemetry
