@@ -21,11 +21,11 @@
 #include "hal/dji/link.hpp"
 #include "hal/dji/messages.hpp"
 #include "hal/serial/serial_link.hpp"
+#include "tests/hal_dji/pty_fc_rig.hpp"
 #include "sim/flight_controller/sim_fc.hpp"
 #include "sim/flight_controller/vehicle.hpp"
 
 namespace dji = imitfilm::hal::dji;
-namespace ser = imitfilm::hal::serial;
 namespace fc = imitfilm::sim::fc;
 
 namespace {
@@ -41,64 +41,12 @@ double mono_s() {
   return static_cast<double>(ts.tv_sec) + static_cast<double>(ts.tv_nsec) * 1e-9;
 }
 
-struct Rig {
-  std::string path = "/tmp/imitfilm-fc-e2e-" + std::to_string(getpid());
-  fc::KinematicVehicle vehicle;
-  fc::SimFlightController sim{vehicle};
-  ser::SerialLinkConfig cfg = [this] {
-    ser::SerialLinkConfig c;
-    c.path = path.c_str();
-    return c;
-  }();
-  ser::SerialLink serial{cfg};
-  dji::DjiLink link{serial};
-  std::uint64_t now_us = 0;
-  std::vector<dji::LinkEvent> events;
-
-  // One virtual millisecond: FC, then the runtime's link task.
-  void step() {
-    sim.step(now_us);
-    if (sim.bytes_written_last_step() > 0) serial.wait_readable(50);
-    serial.poll(now_us);
-    link.poll(now_us);
-    dji::LinkEvent ev;
-    while (link.next_event(ev)) events.push_back(ev);
-    now_us += 1000;
-  }
-  // After the runtime sent something, let it reach the FC before its next step.
-  void sent() { sim.wait_readable(50); }
-
-  // Runs until an event of `kind` arrives (or max_ms passes); returns it.
-  bool wait_for(dji::LinkEventKind kind, int max_ms, dji::LinkEvent& out) {
-    for (int i = 0; i < max_ms; ++i) {
-      step();
-      for (std::size_t k = 0; k < events.size(); ++k) {
-        if (events[k].kind == kind) {
-          out = events[k];
-          events.erase(events.begin(), events.begin() + static_cast<long>(k) + 1);
-          return true;
-        }
-      }
-    }
-    return false;
-  }
-
-  template <class T>
-  std::uint16_t request_ack(const T& m) {
-    EXPECT_EQ(link.request(m, now_us), dji::Status::kOk);
-    sent();
-    dji::LinkEvent ev;
-    EXPECT_TRUE(wait_for(dji::LinkEventKind::kAck, 500, ev));
-    EXPECT_EQ(ev.cmd_set, T::kSet);
-    EXPECT_EQ(ev.cmd_id, T::kId);
-    return ev.ack_result();
-  }
-};
+using Rig = imitfilm::tests::PtyFcRig<fc::KinematicVehicle>;
 
 }  // namespace
 
 TEST(DjiEndToEnd, PtyAgainstSimulatedFlightController) {
-  Rig rig;
+  Rig rig{"fc-e2e"};
   ASSERT_TRUE(rig.sim.open(rig.path)) << rig.sim.error();
   rig.step();
   ASSERT_TRUE(rig.serial.is_open()) << rig.serial.last_error_text();

@@ -13,12 +13,11 @@
 
 #include "hal/dji/link.hpp"
 #include "hal/dji/messages.hpp"
-#include "hal/serial/serial_link.hpp"
 #include "sim/closed_loop/drone_vehicle.hpp"
 #include "sim/flight_controller/sim_fc.hpp"
+#include "tests/hal_dji/pty_fc_rig.hpp"
 
 namespace dji = imitfilm::hal::dji;
-namespace ser = imitfilm::hal::serial;
 namespace fc = imitfilm::sim::fc;
 using namespace imitfilm::sim;
 
@@ -34,57 +33,12 @@ CameraPose start_pose() {
   return p;
 }
 
-struct Rig {
-  std::string path = "/tmp/imitfilm-scl-e2e-" + std::to_string(getpid());
-  DroneVehicle vehicle{DroneParams{}, GimbalParams{}, start_pose(), 3};
-  fc::SimFlightController sim{vehicle};
-  ser::SerialLinkConfig cfg = [this] {
-    ser::SerialLinkConfig c;
-    c.path = path.c_str();
-    return c;
-  }();
-  ser::SerialLink serial{cfg};
-  dji::DjiLink link{serial};
-  std::uint64_t now_us = 0;
-  std::vector<dji::LinkEvent> events;
-
-  void step() {
-    sim.step(now_us);
-    if (sim.bytes_written_last_step() > 0) serial.wait_readable(50);
-    serial.poll(now_us);
-    link.poll(now_us);
-    dji::LinkEvent ev;
-    while (link.next_event(ev)) events.push_back(ev);
-    now_us += 1000;
-  }
-  void sent() { sim.wait_readable(50); }
-  bool wait_for(dji::LinkEventKind kind, int max_ms, dji::LinkEvent& out) {
-    for (int i = 0; i < max_ms; ++i) {
-      step();
-      for (std::size_t k = 0; k < events.size(); ++k) {
-        if (events[k].kind == kind) {
-          out = events[k];
-          events.erase(events.begin(), events.begin() + static_cast<long>(k) + 1);
-          return true;
-        }
-      }
-    }
-    return false;
-  }
-  template <class T>
-  std::uint16_t request_ack(const T& m) {
-    EXPECT_EQ(link.request(m, now_us), dji::Status::kOk);
-    sent();
-    dji::LinkEvent ev;
-    EXPECT_TRUE(wait_for(dji::LinkEventKind::kAck, 500, ev));
-    return ev.ack_result();
-  }
-};
+using Rig = imitfilm::tests::PtyFcRig<DroneVehicle>;
 
 }  // namespace
 
 TEST(ClosedLoopProtocol, SCL_007_SetpointsOverThePtyFlyTheDroneModel) {
-  Rig rig;
+  Rig rig{"scl-e2e", DroneParams{}, GimbalParams{}, start_pose(), 3};
   ASSERT_TRUE(rig.sim.open(rig.path)) << rig.sim.error();
   rig.step();
   ASSERT_TRUE(rig.serial.is_open()) << rig.serial.last_error_text();
