@@ -61,6 +61,19 @@ class Gen {
 
 bool fin(double v) { return std::isfinite(v); }
 
+// The planner's inputs as FilmApp sets them: the default configuration (static: FilmConfig is large
+// for a test's stack; reset for each test) and a waypoint step of `step_s`.
+FilmConfig& default_config() {
+  static FilmConfig config;
+  config = FilmConfig{};
+  return config;
+}
+PlannerConfig planner_stepping(double step_s) {
+  PlannerConfig planner{};
+  planner.step_s = step_s;
+  return planner;
+}
+
 TEST(SetpointProperty, FAPP020_SanitizedActionIsFiniteAndBounded) {
   Gen g(7);
   for (int i = 0; i < 20000; ++i) {
@@ -101,10 +114,8 @@ TEST(SetpointProperty, FAPP020_LongDirectionIsNormalisedToUnitLength) {
 // Whatever the action and the predicted subject centre (NaN, infinite, huge), a finite pose gives a
 // finite waypoint with the gimbal pitch inside the planner's range, due when the planner says.
 TEST(SetpointProperty, FAPP021_WaypointIsFiniteForAnyActionAndSubjectCentre) {
-  PlannerConfig planner{};
-  planner.step_s = 0.5;
-  static FilmConfig config;
-  config = FilmConfig{};
+  const PlannerConfig planner = planner_stepping(0.5);
+  FilmConfig& config = default_config();
   Gen g(21);
   for (int i = 0; i < 20000; ++i) {
     float raw[7];
@@ -183,10 +194,8 @@ TEST(SetpointProperty, FAPP021_WaypointIsFiniteForAnyActionAndSubjectCentre) {
 // the unassisted one keeps exactly the network's yaw and pitch rates; before the first action both
 // frame the subject (the operator's start).
 TEST(SetpointProperty, FAPP036_FlyThroughSegmentsFlyWithoutTheFramingAssist) {
-  PlannerConfig planner{};
-  planner.step_s = 0.25;
-  static FilmConfig config;
-  config = FilmConfig{};
+  const PlannerConfig planner = planner_stepping(0.25);
+  FilmConfig& config = default_config();
   config.framing_gain = 0.5;
   const CameraPose pose{Vec3{0.0, 0.0, 5.0}, 0.0, -0.2};
   const Vec3 q{10.0 * std::cos(kPi / 3), 10.0 * std::sin(kPi / 3), 1.0};
@@ -214,10 +223,8 @@ TEST(SetpointProperty, FAPP036_FlyThroughSegmentsFlyWithoutTheFramingAssist) {
 // step forward, towards and on over the subject; distance keeping (every other style) pulls it back
 // towards the near-side distance instead, and the framing rules are those of FAPP-036.
 TEST(SetpointProperty, FAPP037_FlyThroughSegmentsFlyOnAlongTheRayWithoutDistanceKeeping) {
-  PlannerConfig planner{};
-  planner.step_s = 0.25;
-  static FilmConfig config;
-  config = FilmConfig{};
+  const PlannerConfig planner = planner_stepping(0.25);
+  FilmConfig& config = default_config();
   const CameraPose pose{Vec3{0.0, 0.0, 5.0}, 0.0, -0.2};
   const Vec3 q{10.0, 0.0, 1.0};
   const float raw[7] = {0.0f, 0.0f, 0.0f, 1.0f, 0.0f, 0.0f, 0.03f};  // forward, subject 3 % of the image
@@ -247,10 +254,8 @@ TEST(SetpointProperty, FAPP037_FlyThroughSegmentsFlyOnAlongTheRayWithoutDistance
 // A fly-by is a straight line past the subject: no distance keeping (it bent the line into an arc
 // round the subject), the ray search alone, but framed like every style that turns to the subject.
 TEST(SetpointProperty, FAPP038_FlyBySegmentsFlyTheRayWithoutDistanceKeepingButFramed) {
-  PlannerConfig planner{};
-  planner.step_s = 0.25;
-  static FilmConfig config;
-  config = FilmConfig{};
+  const PlannerConfig planner = planner_stepping(0.25);
+  FilmConfig& config = default_config();
   const CameraPose pose{Vec3{0.0, 0.0, 5.0}, 0.0, -0.2};
   const Vec3 q{10.0, 6.0, 1.0};  // ahead and to the left, outside the dead band
   const float raw[7] = {0.0f, 0.0f, 0.0f, 1.0f, 0.0f, 0.0f, 0.03f};  // forward, a distance the ray never reaches
@@ -275,10 +280,8 @@ TEST(SetpointProperty, FAPP038_FlyBySegmentsFlyTheRayWithoutDistanceKeepingButFr
 // step forwards (the ray search's height within the step), whatever v says along it. No other style
 // holds a line.
 TEST(SetpointProperty, FAPP042_FlyByHoldsTheLineOfItsFirstStep) {
-  PlannerConfig planner{};
-  planner.step_s = 0.25;
-  static FilmConfig config;
-  config = FilmConfig{};
+  const PlannerConfig planner = planner_stepping(0.25);
+  FilmConfig& config = default_config();
   const Vec3 q{20.0, 3.0, 1.0};  // ahead, 3 m off the line: within kFlyByMaxMissRatio, nothing to turn
   const float raw[7] = {0.0f, 0.0f, 0.0f, 1.0f, 0.0f, 0.0f, 0.03f};  // forward, a distance the ray never reaches
   const Action act = sanitize_action(raw);
@@ -323,10 +326,8 @@ TEST(SetpointProperty, FAPP042_FlyByHoldsTheLineOfItsFirstStep) {
 // the network chose; re-aimed until kFlyByReaimUntilS before the pass, within kFlyByMaxReaimRad of
 // its first direction; paced to reach the pass point at the pass time.
 TEST(SetpointProperty, FAPP047_AFlyByLineIsAimedAndPacedForItsPass) {
-  PlannerConfig planner{};
-  planner.step_s = 0.25;
-  static FilmConfig config;
-  config = FilmConfig{};
+  const PlannerConfig planner = planner_stepping(0.25);
+  FilmConfig& config = default_config();
   const PlanRules fly_by = plan_rules_for(Style::kFlyBy);
   const CameraPose start{Vec3{0.0, 0.0, 5.0}, 0.0, -0.2};
   const float raw[7] = {0.0f, 0.0f, 0.0f, 1.0f, 0.0f, 0.0f, 0.03f};  // straight along x
@@ -392,10 +393,8 @@ TEST(SetpointProperty, FAPP047_AFlyByLineIsAimedAndPacedForItsPass) {
 
 // A fly-by's step is limited to kFlyByPace; the other styles keep the planner's speed limit.
 TEST(SetpointProperty, FAPP043_FlyByFliesAtItsPace) {
-  PlannerConfig planner{};
-  planner.step_s = 0.25;
-  static FilmConfig config;
-  config = FilmConfig{};
+  const PlannerConfig planner = planner_stepping(0.25);
+  FilmConfig& config = default_config();
   const CameraPose pose{Vec3{0.0, 0.0, 5.0}, 0.0, -0.2};
   const Vec3 q{40.0, 8.0, 1.0};
   const float raw[7] = {0.0f, 0.0f, 0.0f, 1.0f, 0.0f, 0.0f, 0.5f};  // forward, the subject wanted large
@@ -420,10 +419,8 @@ TEST(SetpointProperty, FAPP043_FlyByFliesAtItsPace) {
 // predicted subject (as before the first action), in every style but a fly-through, which flies on
 // along its line without turning.
 TEST(SetpointProperty, FAPP044_ALostSubjectIsLookedForInPlaceExceptInAFlyThrough) {
-  PlannerConfig planner{};
-  planner.step_s = 0.25;
-  static FilmConfig config;
-  config = FilmConfig{};
+  const PlannerConfig planner = planner_stepping(0.25);
+  FilmConfig& config = default_config();
   const CameraPose pose{Vec3{0.0, 0.0, 5.0}, 0.0, -0.2};
   const Vec3 behind_left{-6.0, 6.0, 0.9};  // 135 degrees off the camera's heading
   const float raw[7] = {0.0f, 0.0f, 0.0f, 1.0f, 0.0f, 0.0f, 0.1f};
@@ -452,9 +449,8 @@ TEST(SetpointProperty, FAPP044_ALostSubjectIsLookedForInPlaceExceptInAFlyThrough
 // its forward part and keeps its sideways and vertical parts; a backward step is untouched. No other
 // style has the rule.
 TEST(SetpointProperty, FAPP046_ASuperDollyNeverStepsForwards) {
-  PlannerConfig planner{};
-  static FilmConfig config;
-  config = FilmConfig{};
+  const PlannerConfig planner{};
+  FilmConfig& config = default_config();
   const CameraPose pose{Vec3{0.0, 0.0, 5.0}, 0.0, -0.2};  // looking east
   const Vec3 q{8.0, 0.0, 0.9};
   const PlanRules dolly = plan_rules_for(Style::kSuperDolly);
@@ -506,9 +502,8 @@ TEST(SetpointProperty, FAPP045_AFlyThroughWithSegmentsAfterItLooksBackForALostSu
   EXPECT_EQ(looking.pass_over, fly_through.pass_over);
   EXPECT_TRUE(look_back_if_more_to_fly(plan_rules_for(Style::kFollow), false, 0.0).reacquire);
   // Looking back means what reacquire means: hold and turn to the predicted subject.
-  PlannerConfig planner{};
-  static FilmConfig config;
-  config = FilmConfig{};
+  const PlannerConfig planner{};
+  FilmConfig& config = default_config();
   const CameraPose pose{Vec3{0.0, 0.0, 5.0}, 0.0, -0.2};
   const Vec3 behind{-8.0, 1.0, 0.9};
   const float raw[7] = {0.0f, 0.0f, 0.0f, 1.0f, 0.0f, 0.0f, 0.1f};
@@ -522,10 +517,8 @@ TEST(SetpointProperty, FAPP045_AFlyThroughWithSegmentsAfterItLooksBackForALostSu
 // subject towards bearing = heading - phi, at its distance; the other styles and a missing
 // viewpoint leave it where the ray search put it.
 TEST(SetpointProperty, FAPP039_FollowAndSuperDollyTurnTowardsTheDemosViewpoint) {
-  PlannerConfig planner{};
-  planner.step_s = 0.5;
-  static FilmConfig config;
-  config = FilmConfig{};
+  const PlannerConfig planner = planner_stepping(0.5);
+  FilmConfig& config = default_config();
   const CameraPose pose{Vec3{0.0, -8.0, 4.0}, kPi / 2, -0.2};  // south of the subject, looking north
   const Vec3 q{0.0, 0.0, 0.9};
   const float raw[7] = {0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f};  // no motion of its own
@@ -575,10 +568,8 @@ TEST(SetpointProperty, FAPP039_FollowAndSuperDollyTurnTowardsTheDemosViewpoint) 
 // distance keeps pace; an unknown velocity counts as standing still; a gain outside (0, 1) and the
 // other styles leave the ray search's waypoint.
 TEST(SetpointProperty, FAPP049_AFollowApproachesItsDistanceGently) {
-  PlannerConfig planner{};
-  planner.step_s = 0.5;
-  static FilmConfig config;
-  config = FilmConfig{};
+  const PlannerConfig planner = planner_stepping(0.5);
+  FilmConfig& config = default_config();
   const CameraPose pose{Vec3{0.0, -11.0, 4.0}, kPi / 2, -0.3};  // south of the subject, looking north
   const Vec3 q{0.5, 0.0, 0.9};                                   // predicted centre at the due time
   const float raw[7] = {0.0f, 0.0f, 0.0f, 1.0f, 0.0f, 0.0f, 0.2f};  // forward, subject 0.2 tall (~6.8 m)
@@ -634,10 +625,8 @@ TEST(SetpointProperty, FAPP049_AFollowApproachesItsDistanceGently) {
 // kTightFramingDeadBandRad, against the config's gain beyond its dead band in the other styles;
 // before the first action both turn all the way beyond the dead band.
 TEST(SetpointProperty, FAPP050_AFollowFramesTighter) {
-  PlannerConfig planner{};
-  planner.step_s = 0.5;
-  static FilmConfig config;
-  config = FilmConfig{};
+  const PlannerConfig planner = planner_stepping(0.5);
+  FilmConfig& config = default_config();
   config.framing_gain = 0.5;
   config.framing_dead_band_rad = 0.10;
   const CameraPose pose{Vec3{0.0, 0.0, 1.8}, 0.0, 0.0};
@@ -667,10 +656,8 @@ TEST(SetpointProperty, FAPP022_RandomNanAndInfiniteNetworkOutputsNeverLeaveTheRu
   ASSERT_EQ(validate(lim), nullptr);
   SafetySupervisor sup(lim);
   const TrackingConfig tracking{};
-  PlannerConfig planner{};
-  planner.step_s = 0.5;  // as FilmApp sets it
-  static FilmConfig config;  // only intrinsics and framing are used by the planner
-  config = FilmConfig{};
+  const PlannerConfig planner = planner_stepping(0.5);  // as FilmApp sets it
+  FilmConfig& config = default_config();  // only intrinsics and framing are used by the planner
   Gen g(0x5EED0F1Dull);
   const int n_cases = IMITFILM_FAPP_PROPERTY_CASES;
   std::uint64_t nonfinite_outputs = 0, nonfinite_components = 0, nonfinite_waypoints = 0,
@@ -790,10 +777,8 @@ TEST(SetpointProperty, FAPP022_RandomNanAndInfiniteNetworkOutputsNeverLeaveTheRu
 // A fly-through aims its line of travel at the subject while the subject is ahead (sideways, the
 // camera's yaw and pitch stay the network's), and flies on once it has passed.
 TEST(SetpointProperty, FAPP040_FlyThroughAimsAtTheSubjectWhileItIsAhead) {
-  PlannerConfig planner{};
-  planner.step_s = 0.25;
-  static FilmConfig config;
-  config = FilmConfig{};
+  const PlannerConfig planner = planner_stepping(0.25);
+  FilmConfig& config = default_config();
   const CameraPose pose{Vec3{0.0, 0.0, 5.0}, 0.0, -0.2};
   const float raw[7] = {0.0f, 0.0f, 0.0f, 1.0f, 0.0f, 0.0f, 0.03f};  // straight ahead
   const Action act = sanitize_action(raw);
@@ -854,10 +839,8 @@ TEST(SetpointProperty, FAPP040_FlyThroughAimsAtTheSubjectWhileItIsAhead) {
 // the segment, at most kOrbitMaxSpeed round the circle; the radius is kept within its limits. No
 // other style holds a circle.
 TEST(SetpointProperty, FAPP048_AnOrbitHoldsACircleRoundTheSubject) {
-  PlannerConfig planner{};
-  planner.step_s = 0.5;
-  static FilmConfig config;
-  config = FilmConfig{};
+  const PlannerConfig planner = planner_stepping(0.5);
+  FilmConfig& config = default_config();
   const PlanRules orbit = plan_rules_for(Style::kOrbiting);
   ASSERT_TRUE(orbit.hold_orbit);
   const Vec3 q{0.0, 0.0, 1.0};  // the subject's centre
