@@ -25,20 +25,31 @@ Clip::Clip(const ClipSpec& spec) : spec_(spec), camera_(PinholeCamera::zenmuse_x
   }
   if (!(spec.fps > 0.0 && spec.fps <= 120.0)) throw std::invalid_argument("clip fps must be within (0, 120]");
   frame_count_ = std::max(1, static_cast<int>(std::lround(spec.duration_s * spec.fps)));
+  if (spec.lead_in) {
+    if (!spec.style || *spec.lead_in == *spec.style) {
+      throw std::invalid_argument("a later shot's lead-in must be of another style than its single-style clip");
+    }
+    if (!(spec.lead_in_s > 0.0 && spec.lead_in_s <= kMaxDurationS)) throw std::invalid_argument("lead-in must be within (0, 600] s");
+    start_s_ = spec.lead_in_s;
+  }
+  const double end_s = start_s_ + spec.duration_s;  // the world runs from 0 (the lead-in's start) to here
 
   Rng root(spec.seed);
   Rng plan_rng = root.fork(1), subject_rng = root.fork(2), traj_rng = root.fork(3), scene_rng = root.fork(4),
       look_rng = root.fork(5);
   std::vector<Segment> plan;
-  if (spec.style) {
+  if (spec.lead_in) {
+    plan.push_back({*spec.lead_in, 0.0, start_s_});
+    plan.push_back({*spec.style, start_s_, end_s});
+  } else if (spec.style) {
     plan.push_back({*spec.style, 0.0, spec.duration_s});
   } else {
     plan = Trajectory::random_plan(spec.duration_s, plan_rng, spec.mixed_segments);
   }
   SubjectConfig sc = SubjectTrack::random_config(subject_rng, stop_probability(plan));
   if (calm_heading(plan)) sc.wander_scale = 0.5;
-  subject_ = std::make_unique<SubjectTrack>(sc, spec.duration_s, subject_rng.fork(1));
-  if (spec.style) {
+  subject_ = std::make_unique<SubjectTrack>(sc, end_s, subject_rng.fork(1));
+  if (spec.style && !spec.lead_in) {
     trajectory_ = std::make_unique<Trajectory>(Trajectory::single(*spec.style, *subject_, spec.duration_s, traj_rng));
   } else {
     trajectory_ = std::make_unique<Trajectory>(Trajectory::mixed(plan, *subject_, traj_rng));
@@ -47,7 +58,7 @@ Clip::Clip(const ClipSpec& spec) : spec_(spec), camera_(PinholeCamera::zenmuse_x
 
   // Keep obstacles off the camera path, the subject's path and the line of sight between them.
   std::vector<Vec3> keep;
-  for (double t = -1.0; t <= spec.duration_s + 1.0; t += 0.25) {
+  for (double t = start_s_ - 1.0; t <= end_s + 1.0; t += 0.25) {
     const Vec3 c = trajectory_->at(t).position_m;
     Vec3 s = subject_->at(t).position_m;
     s.z() = sc.height_m;

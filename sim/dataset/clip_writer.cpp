@@ -120,7 +120,8 @@ ClipWriteStats write_clip(Clip& clip, const std::string& video_path, const ClipW
         sl.last_frame = f.index;
       }
     }
-    labels.segments.push_back(sl);
+    // A later shot's lead-in is flown before frame 0: the clip shows only its own shot.
+    if (sl.last_frame >= 0) labels.segments.push_back(sl);
   }
   labels.digest = digest;
 

@@ -38,9 +38,15 @@ std::vector<int> split_frames(Rng& rng, int n, int total, int lo, int hi) {
 
 }  // namespace
 
-std::vector<PlannedClip> plan_dataset(std::uint64_t seed, int scale) {
+std::vector<PlannedClip> plan_dataset(std::uint64_t seed, int scale, double later_shot_share) {
   if (scale < 1) throw std::invalid_argument("dataset scale must be >= 1");
+  if (!(later_shot_share >= 0.0 && later_shot_share <= 1.0)) {
+    throw std::invalid_argument("the share of later shots must be within 0-1");
+  }
   Rng root(seed);
+  // Its own stream (not a fork of root, which would move every clip's seed), so that the clips
+  // themselves do not depend on the share.
+  Rng later(seed ^ 0x4C41544552ull);
   std::vector<PlannedClip> plan;
   int id = 0;
   for (const PaperStyleCounts& c : kPaperCounts) {
@@ -55,6 +61,16 @@ std::vector<PlannedClip> plan_dataset(std::uint64_t seed, int scale) {
       p.split = i < c.train_clips * scale ? Split::kTrain : Split::kTest;
       p.frames = frames[static_cast<std::size_t>(i)];
       p.seed = r.bits();
+      // Drawn for every clip, so that one clip's draw does not depend on another's split.
+      const bool is_later = later.uniform() < later_shot_share;
+      const int other = later.uniform_int(0, kStyleCount - 2);
+      const int lead_frames = later.uniform_int(kMinLeadInFrames, kMaxLeadInFrames);
+      if (is_later && p.split == Split::kTrain) {
+        // One of the four other styles, evenly.
+        const int k = other < static_cast<int>(c.style) ? other : other + 1;
+        p.lead_in = kAllStyles[k];
+        p.lead_in_frames = lead_frames;
+      }
       plan.push_back(p);
     }
   }

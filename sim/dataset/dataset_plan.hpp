@@ -9,6 +9,7 @@
 // exactly K times the paper's seconds.
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "sim/geometry/style.hpp"
@@ -39,10 +40,23 @@ struct PlannedClip {
   Split split;
   int frames;             // duration = frames / kDatasetFps
   std::uint64_t seed;     // the clip's own seed, derived from the dataset seed and the id
+  // A later shot (train split only, plan_dataset's later_shot_share): the clip's shot is planned
+  // from where a lead-in shot of another style leaves the camera, as a mixed demo's later segments
+  // are (sim/trajectories/trajectory.hpp, Trajectory::mixed), and the clip starts at the hand-over.
+  std::optional<Style> lead_in;
+  int lead_in_frames = 0;
   double duration_s() const { return frames / kDatasetFps; }
+  double lead_in_s() const { return lead_in_frames / kDatasetFps; }
 };
 
-// Throws std::invalid_argument for scale < 1.
-std::vector<PlannedClip> plan_dataset(std::uint64_t seed, int scale);
+// A later shot's lead-in lasts this long (whole frames, 6-12 s: long enough for its shot to move the
+// camera somewhere of its own, as the first segment of a mixed demo does).
+inline constexpr int kMinLeadInFrames = 24;
+inline constexpr int kMaxLeadInFrames = 48;
+
+// Throws std::invalid_argument for scale < 1 or a later_shot_share outside [0, 1]. A share of the
+// train clips (drawn per clip) become later shots; the clips, their styles, durations and seeds are
+// the same for every share, and the test split never has later shots (it stays the paper's).
+std::vector<PlannedClip> plan_dataset(std::uint64_t seed, int scale, double later_shot_share = 0.0);
 
 }  // namespace imitfilm::sim

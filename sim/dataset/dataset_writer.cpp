@@ -28,9 +28,9 @@ std::string index_json(const DatasetSummary& s, const DatasetOptions& o, const s
   std::string j = "{\n";
   char b[512];
   std::snprintf(b, sizeof b,
-                "\"format\":\"imitfilm-dataset-1\",\n\"seed\":%" PRIu64 ",\n\"scale\":%d,\n\"fps\":%g,\n"
+                "\"format\":\"imitfilm-dataset-1\",\n\"seed\":%" PRIu64 ",\n\"scale\":%d,\n\"later_shots\":%g,\n\"fps\":%g,\n"
                 "\"clip_count\":%zu,\n\"total_seconds\":%.2f,\n\"frames\":%lld,\n",
-                o.seed, o.scale, kDatasetFps, s.plan.size(), s.total_seconds, s.frames);
+                o.seed, o.scale, o.later_shot_share, kDatasetFps, s.plan.size(), s.total_seconds, s.frames);
   j += b;
   j += "\"styles\":{\n";
   for (int k = 0; k < kStyleCount; ++k) {
@@ -50,11 +50,16 @@ std::string index_json(const DatasetSummary& s, const DatasetOptions& o, const s
     std::snprintf(b, sizeof b,
                   " {\"id\":%d,\"style\":\"%s\",\"style_index\":%d,\"split\":\"%s\",\"seconds\":%.2f,"
                   "\"frames\":%d,\"seed\":%" PRIu64 ",\"video\":\"%s\",\"luma\":\"%s\",\"labels\":\"%s\","
-                  "\"digest\":\"%016" PRIx64 "\"}%s\n",
+                  "\"digest\":\"%016" PRIx64 "\"",
                   c.id, to_string(c.style), static_cast<int>(c.style), to_string(c.split), c.duration_s(), c.frames,
                   c.seed, o.clip.write_video ? f.video.c_str() : "", f.luma.c_str(),
-                  f.labels.c_str(), st[i].digest, i + 1 < s.plan.size() ? "," : "");
+                  f.labels.c_str(), st[i].digest);
     j += b;
+    if (c.lead_in) {
+      std::snprintf(b, sizeof b, ",\"lead_in\":\"%s\",\"lead_in_s\":%.2f", to_string(*c.lead_in), c.lead_in_s());
+      j += b;
+    }
+    j += i + 1 < s.plan.size() ? "},\n" : "}\n";
   }
   j += "]\n}\n";
   return j;
@@ -65,7 +70,7 @@ std::string index_json(const DatasetSummary& s, const DatasetOptions& o, const s
 DatasetSummary write_dataset(const std::string& dir, const DatasetOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
   DatasetSummary s;
-  s.plan = plan_dataset(o.seed, o.scale);
+  s.plan = plan_dataset(o.seed, o.scale, o.later_shot_share);
   ensure_writable_dir(dir);
   const std::string clips_dir = (fs::path(dir) / "clips").string();
   ensure_writable_dir(clips_dir);
@@ -90,6 +95,8 @@ DatasetSummary write_dataset(const std::string& dir, const DatasetOptions& o) {
         spec.seed = c.seed;
         spec.duration_s = c.duration_s();
         spec.fps = kDatasetFps;
+        spec.lead_in = c.lead_in;
+        spec.lead_in_s = c.lead_in_s();
         Clip clip(spec);
         stats[i] = write_clip(clip, (fs::path(dir) / clip_relative_path(c)).string(), o.clip);
       } catch (const std::exception& e) {

@@ -21,6 +21,7 @@ struct DatasetOptions {
   std::uint64_t seed = 1;
   int scale = 1;
   int threads = 2;
+  double later_shot_share = 0.0;  // of the train clips (dataset_plan.hpp, plan_dataset)
   ClipWriteOptions clip;
   // Called after each clip (done, total), from the worker that finished it (serialised by a mutex).
   std::function<void(int, int)> progress;

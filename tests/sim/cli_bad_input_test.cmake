@@ -20,6 +20,7 @@ expect_fail("unknown style" 2 "unknown style 'spiral'" render --style spiral --s
 expect_fail("negative duration" 2 "--duration must be within" render --style follow --seed 1 --duration -5 --out ${WORK}/a.avi)
 expect_fail("no style" 2 "--style is required" render --seed 1 --out ${WORK}/a.avi)
 expect_fail("bad scale" 2 "--scale must be" dataset --out ${WORK}/ds --scale 0)
+expect_fail("bad later-shot share" 2 "--later-shots must be a share 0-1" dataset --out ${WORK}/ds --later-shots 1.5)
 # CLI-003: unwritable output folder (a path below a regular file).
 file(WRITE ${WORK}/plain "x")
 expect_fail("unwritable render" 3 "cannot create folder" render --style follow --seed 1 --out ${WORK}/plain/a.avi)

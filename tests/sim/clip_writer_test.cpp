@@ -75,6 +75,38 @@ TEST(SimClipWriter, FilesReadBack) {
   fs::remove_all(dir.parent_path());
 }
 
+// DS-007: a later shot starts at the hand-over from its lead-in: frame 0 is at the lead-in's end, the
+// camera there is where the mixed trajectory puts it (not the style's own start), every frame is of
+// the clip's style, and its labels hold that one segment. A lead-in of the clip's own style, or on a
+// mixed clip, is refused.
+TEST(SimClipWriter, ALaterShotStartsAtItsHandOver) {
+  const fs::path dir = scratch("later");
+  ClipSpec spec = small_spec(Style::kFollow, 6.0);
+  const Clip own(spec);
+  spec.lead_in = Style::kFlyBy;
+  spec.lead_in_s = 8.0;
+  Clip later(spec);
+  ASSERT_EQ(later.frame_count(), 24);
+  EXPECT_DOUBLE_EQ(later.frame_time_s(0), 8.0);
+  const FrameTruth t0 = later.truth(0);
+  EXPECT_DOUBLE_EQ(t0.t_s, 8.0);
+  EXPECT_GT((t0.camera.position_m - own.truth(0).camera.position_m).norm(), 0.5);
+  for (int i = 0; i < later.frame_count(); ++i) EXPECT_EQ(later.truth(i).style, Style::kFollow) << "frame " << i;
+  write_clip(later, (dir / "l.avi").string());
+  const ClipLabels l = read_labels((dir / "l.json").string());
+  ASSERT_EQ(l.segments.size(), 1u);
+  EXPECT_EQ(l.segments[0].style, Style::kFollow);
+  EXPECT_EQ(l.segments[0].first_frame, 0);
+  EXPECT_EQ(l.segments[0].last_frame, 23);
+  spec.lead_in = Style::kFollow;
+  EXPECT_THROW(Clip{spec}, std::invalid_argument);
+  ClipSpec mixed = small_spec(std::nullopt, 6.0);
+  mixed.lead_in = Style::kFlyBy;
+  mixed.lead_in_s = 8.0;
+  EXPECT_THROW(Clip{mixed}, std::invalid_argument);
+  fs::remove_all(dir.parent_path());
+}
+
 // DS-004: a failed write leaves no labels file (the mark of a complete clip) and no stale one.
 TEST(SimClipWriter, FailureLeavesNothingComplete) {
   const fs::path dir = scratch("fail");

@@ -52,3 +52,31 @@ TEST(SimDatasetPlan, SeededAndVaried) {
   EXPECT_GT(hi - lo, 60);  // at least 15 s between the shortest and the longest clip
   EXPECT_THROW(plan_dataset(1, 0), std::invalid_argument);
 }
+
+// DS-006: a share of the train clips become later shots (lead-in of another style, 6-12 s); the
+// clips themselves (styles, splits, durations, seeds) are the same for every share, and the test
+// split never has a later shot.
+TEST(SimDatasetPlan, LaterShotsOnlyInTheTrainSplitAndNothingElseMoves) {
+  const auto plain = plan_dataset(1, 1), later = plan_dataset(1, 1, 0.5), all = plan_dataset(1, 1, 1.0);
+  ASSERT_EQ(plain.size(), later.size());
+  int n_later = 0, n_train = 0;
+  for (std::size_t i = 0; i < plain.size(); ++i) {
+    EXPECT_FALSE(plain[i].lead_in.has_value());
+    EXPECT_EQ(later[i].style, plain[i].style);
+    EXPECT_EQ(later[i].split, plain[i].split);
+    EXPECT_EQ(later[i].frames, plain[i].frames);
+    EXPECT_EQ(later[i].seed, plain[i].seed);
+    n_train += plain[i].split == Split::kTrain ? 1 : 0;
+    EXPECT_EQ(all[i].lead_in.has_value(), plain[i].split == Split::kTrain) << "clip " << i;
+    if (!later[i].lead_in) continue;
+    ++n_later;
+    EXPECT_EQ(later[i].split, Split::kTrain);
+    EXPECT_NE(*later[i].lead_in, later[i].style);
+    EXPECT_GE(later[i].lead_in_s(), 6.0);
+    EXPECT_LE(later[i].lead_in_s(), 12.0);
+  }
+  EXPECT_GT(n_later, n_train / 4);  // 0.5 of 97, drawn per clip
+  EXPECT_LT(n_later, 3 * n_train / 4);
+  EXPECT_THROW(plan_dataset(1, 1, 1.5), std::invalid_argument);
+  EXPECT_THROW(plan_dataset(1, 1, -0.1), std::invalid_argument);
+}

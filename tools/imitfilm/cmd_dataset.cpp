@@ -20,6 +20,8 @@ const cli::OptionSpec kSpecs[] = {
     {"seed", cli::OptionKind::kValue, "dataset seed (default 1)"},
     {"scale", cli::OptionKind::kValue, "K: K times the paper's clip counts and seconds (default 1, at most 100)"},
     {"threads", cli::OptionKind::kValue, "render threads, 1 or 2 (default 2)"},
+    {"later-shots", cli::OptionKind::kValue,
+     "share 0-1 of the train clips filmed as a mixed demo's later shot: after 6-12 s of another style, from the hand-over on (default 0)"},
     {"luma", cli::OptionKind::kValue, "exact luma frames: y8 (raw, default), ffv1 (lossless .mkv, slower) or none"},
     {"no-video", cli::OptionKind::kFlag, "skip the .avi files (labels and .y8 only)"},
 };
@@ -30,7 +32,7 @@ int run(int argc, char** argv) {
     return cli::fail(cli::kExitUsage, kName, "%s (see --help)", args.error());
   }
   if (args.help()) {
-    cli::print_help(kName, "--out DIR [--seed N] [--scale K] [--json]",
+    cli::print_help(kName, "--out DIR [--seed N] [--scale K] [--later-shots SHARE] [--json]",
                     "Writes K x the paper's dataset: 146 clips (fly-by/fly-through/follow/orbiting/super-dolly\n"
                     "21/42/30/28/25, 452/976/670/587/533 s, 5-50 s each, 4 fps), split 97/49, into DIR/clips/,\n"
                     "then DIR/index.json (written last).",
@@ -46,12 +48,18 @@ int run(int argc, char** argv) {
   if (seed < 0) return cli::fail(cli::kExitUsage, kName, "--seed must be >= 0, got %lld", seed);
   if (scale < 1 || scale > 100) return cli::fail(cli::kExitUsage, kName, "--scale must be 1-100, got %lld", scale);
   if (threads < 1 || threads > 2) return cli::fail(cli::kExitUsage, kName, "--threads must be 1 or 2, got %lld", threads);
+  double later_shots = 0.0;
+  if (!args.get_double("later-shots", later_shots)) return cli::fail(cli::kExitUsage, kName, "%s", args.error());
+  if (!(later_shots >= 0.0 && later_shots <= 1.0)) {
+    return cli::fail(cli::kExitUsage, kName, "--later-shots must be a share 0-1, got %g", later_shots);
+  }
 
   cv::setNumThreads(1);  // the workers are the parallelism; bit-stable frames
   sim::DatasetOptions o;
   o.seed = static_cast<std::uint64_t>(seed);
   o.scale = static_cast<int>(scale);
   o.threads = static_cast<int>(threads);
+  o.later_shot_share = later_shots;
   o.clip.write_video = !args.has("no-video");
   const auto luma = sim::parse_luma_format(args.value_or("luma", "y8"));
   if (!luma) return cli::fail(cli::kExitUsage, kName, "--luma must be y8, ffv1 or none");
@@ -76,7 +84,7 @@ int run(int argc, char** argv) {
   if (args.json()) {
     cli::JsonWriter j(stdout, true);
     j.begin_object();
-    j.field("index", s.index_path.c_str()).field("seed", seed).field("scale", scale);
+    j.field("index", s.index_path.c_str()).field("seed", seed).field("scale", scale).field("later_shots", later_shots);
     j.field("clips", static_cast<long long>(s.plan.size())).field("total_seconds", s.total_seconds);
     j.field("frames", s.frames).field("fps", 4.0);
     int train = 0, test = 0;
