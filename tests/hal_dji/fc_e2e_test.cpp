@@ -15,15 +15,13 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
-#include <string>
-#include <vector>
 
 #include "hal/dji/link.hpp"
 #include "hal/dji/messages.hpp"
 #include "hal/serial/serial_link.hpp"
-#include "tests/hal_dji/pty_fc_rig.hpp"
 #include "sim/flight_controller/sim_fc.hpp"
 #include "sim/flight_controller/vehicle.hpp"
+#include "tests/hal_dji/pty_fc_rig.hpp"
 
 namespace dji = imitfilm::hal::dji;
 namespace fc = imitfilm::sim::fc;

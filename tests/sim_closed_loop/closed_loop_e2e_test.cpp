@@ -4,12 +4,8 @@
 // setpoints; the drone moves the commanded way and the decoded telemetry matches it. SCL-007.
 #include <gtest/gtest.h>
 
-#include <unistd.h>
-
 #include <cmath>
 #include <cstdio>
-#include <string>
-#include <vector>
 
 #include "hal/dji/link.hpp"
 #include "hal/dji/messages.hpp"
