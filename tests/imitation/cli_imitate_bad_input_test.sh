@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# IMT-030..IMT-036: `imitfilm imitate` refuses bad input with a non-zero exit and a message on
+# IMT-030..IMT-037: `imitfilm imitate` refuses bad input with a non-zero exit and a message on
 # stderr that names the problem, and never flies (no flight.log, nothing in --out).
 # Run by ctest as: cli_imitate_bad_input_test.sh <imitfilm binary> <work folder>
 set -u
@@ -68,6 +68,8 @@ expect_fail "box outside the image" "does not lie inside the 640x480 image" --de
 expect_fail "box negative" "does not lie inside the 640x480 image" --demo "$WORK/demo.avi" --box -5,10,40,80
 # IMT-036: a demo video without a box.
 expect_fail "video without box" "--box" --demo "$WORK/demo.avi"
+# IMT-037: an unknown source for the demo camera's initial actions.
+expect_fail "unknown demo actions" "wants labels or estimated" --demo "$WORK/demo.json" --demo-actions guessed
 
 if [ "$failures" -ne 0 ]; then
   echo "$failures bad-input case(s) failed"

@@ -17,6 +17,7 @@
 #include "models/features/extract.hpp"
 #include "models/nets/int_networks.hpp"
 #include "models/weights/shipped.hpp"
+#include "tools/imitation/demo_camera_motion.hpp"
 #include "tools/imitation/demo_segmentation.hpp"
 #include "tools/imitation/framing_cut.hpp"
 
@@ -209,9 +210,25 @@ StyleExtraction classify_features(const std::vector<float>& fg, const std::vecto
   return r;
 }
 
-StyleExtraction extract_style_from_labels(const std::string& labels_path, Segmenter segmenter) {
+StyleExtraction extract_style_from_labels(const std::string& labels_path, Segmenter segmenter, DemoActions actions) {
   const models::features::ClipFeatures c = models::features::extract_clip(labels_path);
+  if (actions == DemoActions::kEstimated) {
+    const DemoCameraMotion m = estimate_demo_camera_motion(c.fg, c.bg, c.frames);
+    return classify_features(c.fg, c.bg, c.frames, 4.0, true, &m.action, segmenter);
+  }
   return classify_features(c.fg, c.bg, c.frames, 4.0, true, &c.action, segmenter);
+}
+
+const char* to_string(DemoActions a) { return a == DemoActions::kEstimated ? "estimated" : "labels"; }
+
+bool parse_demo_actions(const char* text, DemoActions& out) {
+  if (text == nullptr) return false;
+  const std::string t = text;
+  if (t == "labels" || t == "estimated") {
+    out = t == "labels" ? DemoActions::kLabels : DemoActions::kEstimated;
+    return true;
+  }
+  return false;
 }
 
 StyleExtraction extract_style_from_video(const std::string& path, const double box[4], Segmenter segmenter) {
@@ -254,7 +271,10 @@ StyleExtraction extract_style_from_video(const std::string& path, const double b
     ++frames;
   }
   if (frames == 0) throw std::runtime_error("the video '" + path + "' has no frames OpenCV can decode");
-  return classify_features(fg, bg, frames, fps, true, nullptr, segmenter);
+  // A video carries no camera motion: each segment's initial action is estimated from its motion
+  // field (demo_camera_motion.hpp).
+  const DemoCameraMotion m = estimate_demo_camera_motion(fg, bg, frames);
+  return classify_features(fg, bg, frames, fps, true, &m.action, segmenter);
 }
 
 void write_style_file(const film::StyleFile& f, const std::string& path) {

@@ -35,9 +35,20 @@ enum class Segmenter {
 StyleExtraction classify_features(const std::vector<float>& fg, const std::vector<float>& bg, int frames, double fps,
                                   bool segment = true, const std::vector<float>* action = nullptr,
                                   Segmenter segmenter = Segmenter::kChangePoints);
+// Where each segment's initial action (the demo camera's action at its first snippet) comes from.
+enum class DemoActions {
+  kLabels,     // the simulator's labels: the demo camera's true motion (a simulated demo only)
+  kEstimated,  // estimated from the demo's motion field (demo_camera_motion.hpp): all a video has
+};
+const char* to_string(DemoActions a);
+// "labels" or "estimated"; false for anything else.
+bool parse_demo_actions(const char* text, DemoActions& out);
+
 // From the simulator's labels file and exact frames (the features the models were trained on).
-StyleExtraction extract_style_from_labels(const std::string& labels_path, Segmenter segmenter = Segmenter::kChangePoints);
-// From a 640x480 video and the subject's first box (x, y, w, h, top-left, pixels): median flow.
+StyleExtraction extract_style_from_labels(const std::string& labels_path, Segmenter segmenter = Segmenter::kChangePoints,
+                                          DemoActions actions = DemoActions::kLabels);
+// From a 640x480 video and the subject's first box (x, y, w, h, top-left, pixels): median flow;
+// the initial actions are estimated (DemoActions::kEstimated).
 StyleExtraction extract_style_from_video(const std::string& video_path, const double box[4],
                                          Segmenter segmenter = Segmenter::kChangePoints);
 

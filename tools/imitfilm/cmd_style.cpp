@@ -8,6 +8,8 @@
 //             detections) and its exact luma frames; the same features the models were trained on.
 //   --box:    the operator's first box; the subject is then tracked by median flow and its
 //             orientation is unknown (taken as facing the camera).
+// Each segment's initial action (the demo camera's action where it starts) comes from the labels,
+// or is estimated from the motion field (always for a video; --demo-actions estimated for labels).
 
 #include <cerrno>
 #include <cstdio>
@@ -30,6 +32,8 @@ constexpr cli::OptionSpec kOptions[] = {
     {"labels", cli::OptionKind::kValue, "the simulator's labels file of the demo (boxes, orientation, exact frames)"},
     {"out", cli::OptionKind::kValue, "write the style file here (FILE.style)"},
     {"paper-rule", cli::OptionKind::kFlag, "segment by the paper's running 0.6 drop rule instead of the best segmentation"},
+    {"demo-actions", cli::OptionKind::kValue,
+     "with --labels: each segment's initial action from the labels (default) or estimated from the motion field as for a video: labels|estimated"},
 };
 constexpr std::size_t kNumOptions = sizeof kOptions / sizeof kOptions[0];
 
@@ -62,10 +66,15 @@ int run(int argc, char** argv) {
     return fail(cli::kExitUsage, cmd, "the box %g,%g,%g,%g does not lie inside the 640x480 image (or is under 6 px)", box[0],
                 box[1], box[2], box[3]);
   }
+  imitation::DemoActions actions = imitation::DemoActions::kLabels;
+  if (args.has("demo-actions") && !imitation::parse_demo_actions(args.value("demo-actions"), actions)) {
+    return fail(cli::kExitUsage, cmd, "--demo-actions wants labels or estimated, got '%s'", args.value("demo-actions"));
+  }
+  if (labels == nullptr) actions = imitation::DemoActions::kEstimated;  // a video has no labels
   imitation::StyleExtraction ex;
   try {
     const auto segmenter = args.has("paper-rule") ? imitation::Segmenter::kPaperRule : imitation::Segmenter::kChangePoints;
-    ex = labels != nullptr ? imitation::extract_style_from_labels(labels, segmenter)
+    ex = labels != nullptr ? imitation::extract_style_from_labels(labels, segmenter, actions)
                            : imitation::extract_style_from_video(video, box, segmenter);
   } catch (const std::exception& e) {
     // A file that cannot be read is an I/O problem; anything else is bad input.
@@ -109,9 +118,15 @@ int run(int argc, char** argv) {
       w.field("start_s", static_cast<double>(s.start_s));
       w.field("duration_s", static_cast<double>(s.duration_s));
       w.field("probability", static_cast<double>(s.probability[s.style]));
+      if (s.has_initial_action) {
+        w.key("initial_action").begin_array();
+        for (float a : s.initial_action) w.value(static_cast<double>(a));
+        w.end_array();
+      }
       w.end_object();
     }
     w.end_array();
+    w.field("demo_actions", imitation::to_string(actions));
     if (out_path != nullptr) w.field("style_file", out_path);
     w.end_object();
     w.finish();
