@@ -10,12 +10,12 @@ grep -q '"segments"' "$work/style.json"
 grep -q '"style": "follow"' "$work/style.json" || { echo "the follow demo was not classified as follow:"; cat "$work/style.json"; exit 1; }
 test -s "$work/demo.style"
 test ! -e "$work/demo.style.partial"
-grep -q '"demo_actions": "labels"' "$work/style.json" || { echo "the labels run does not say where its actions came from"; exit 1; }
+grep -q '"demo_motion": "labels"' "$work/style.json" || { echo "the labels run does not say where its actions came from"; exit 1; }
 # STY-011 the demo camera's initial action estimated from the motion field, as for a plain video
 # (tools/imitation/demo_camera_motion.hpp): a follow camera flies forwards, so v.x (the fourth
 # value) is well above 0, as the labels have it.
-"$imitfilm" style --labels "$work/demo.json" --demo-actions estimated --json > "$work/est.json"
-grep -q '"demo_actions": "estimated"' "$work/est.json" || { echo "no estimated actions:"; cat "$work/est.json"; exit 1; }
+"$imitfilm" style --labels "$work/demo.json" --demo-motion estimated --json > "$work/est.json"
+grep -q '"demo_motion": "estimated"' "$work/est.json" || { echo "no estimated actions:"; cat "$work/est.json"; exit 1; }
 forward_of() { tr -d ' \n' < "$1" | sed -n 's/.*"initial_action":\[\([^]]*\)\].*/\1/p' | cut -d, -f4; }
 for f in "$work/style.json" "$work/est.json"; do
   vx="$(forward_of "$f")"
@@ -27,7 +27,7 @@ set +e
 "$imitfilm" style --video "$work/demo.avi" --box 630,200,40,50 2> "$work/err2"; s2=$?
 "$imitfilm" render --style follow --seed 12 --duration 1.5 --out "$work/short.avi" > /dev/null
 "$imitfilm" style --labels "$work/short.json" 2> "$work/err3"; s3=$?
-"$imitfilm" style --labels "$work/demo.json" --demo-actions guessed 2> "$work/err4"; s4=$?
+"$imitfilm" style --labels "$work/demo.json" --demo-motion guessed 2> "$work/err4"; s4=$?
 set -e
 [ "$s1" = 3 ] && grep -q "cannot read the video" "$work/err1"
 [ "$s2" = 2 ] && grep -q "does not lie inside" "$work/err2"

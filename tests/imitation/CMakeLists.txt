@@ -38,9 +38,10 @@ if(IMITFILM_HOST_TOOLS AND NOT CMAKE_CROSSCOMPILING AND TARGET imitfilm_imitatio
     LIBS imitfilm_imitation)
 
   # IMT-070..IMT-074: the demo camera's action estimated from the motion field (synthetic fields);
-  # IMT-075: against the labels of rendered demos.
+  # IMT-076..IMT-079: the subject's orientation from its travel (synthetic tracks); IMT-075: both
+  # against the labels of rendered demos.
   imitfilm_add_gtest(imitation_camera_motion_tests
-    SOURCES demo_camera_motion_test.cpp demo_camera_motion_render_test.cpp
+    SOURCES demo_camera_motion_test.cpp demo_subject_orientation_test.cpp demo_camera_motion_render_test.cpp
     LIBS imitfilm_imitation_test_fixture imitfilm_models_features)
 
   # IMT-061: a mixed demo's later segments start from the new shot's action (a rendered demo, no flight).

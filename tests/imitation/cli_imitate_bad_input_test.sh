@@ -69,7 +69,7 @@ expect_fail "box negative" "does not lie inside the 640x480 image" --demo "$WORK
 # IMT-036: a demo video without a box.
 expect_fail "video without box" "--box" --demo "$WORK/demo.avi"
 # IMT-037: an unknown source for the demo camera's initial actions.
-expect_fail "unknown demo actions" "wants labels or estimated" --demo "$WORK/demo.json" --demo-actions guessed
+expect_fail "unknown demo actions" "wants labels or estimated" --demo "$WORK/demo.json" --demo-motion guessed
 
 if [ "$failures" -ne 0 ]; then
   echo "$failures bad-input case(s) failed"

@@ -21,6 +21,7 @@ constexpr int kCells = klt::kGridCells;
 constexpr int kPoolFrames = 1;           // frames either side
 constexpr int kMaxPooledFrames = 2 * kPoolFrames + 1;
 constexpr int kMinCells = 8;             // fewer cells with tracks over the pool: no estimate
+constexpr int kMinGroundCells = 4;       // fewer cells on the ground: no speed over height
 constexpr int kCoarseDirections = 1200;  // translation directions tried over the sphere
 constexpr int kFineDirections = 400;     // then around the best one
 constexpr double kFineRadiusRad = 0.12;  // about twice the coarse grid's spacing
@@ -114,6 +115,39 @@ int gather_cells(const float* const* bg_frames, int count, Cell* cells) {
   return n;
 }
 
+// The frames pooled for frame t: t - kPoolFrames .. t + kPoolFrames within 1 .. nf - 1.
+int pooled_frames(const std::vector<float>& bg, std::size_t nf, std::size_t t, const float** out) {
+  int k = 0;
+  for (long q = static_cast<long>(t) - kPoolFrames; q <= static_cast<long>(t) + kPoolFrames && k < kMaxPooledFrames; ++q) {
+    if (q >= 1 && q < static_cast<long>(nf)) out[k++] = bg.data() + static_cast<std::size_t>(q) * 128;
+  }
+  return k;
+}
+
+// The camera's speed over its height above the ground (1/s) from the cells that look at the ground:
+// a ground cell's derotated flow along its translational direction is |T| / Z, and its depth is
+// Z = h / -r_z for the unnormalised ray r = (x, y, 1) in the heading frame. The median over the
+// cells below the horizon; 0 where there are too few.
+double speed_over_height(const Cell* cells, int n, const CameraFrameMotion& m, double pitch) {
+  if (!m.ok || !m.translating) return 0.0;
+  const Eigen::Vector3d w(m.w[0], m.w[1], m.w[2]);
+  double ratio[kCells * kMaxPooledFrames];
+  int k = 0;
+  for (int i = 0; i < n; ++i) {
+    const Cell& c = cells[i];
+    const double rz = -c.y * std::cos(pitch) + std::sin(pitch);
+    if (rz > -0.05) continue;  // at or above the horizon: not the ground
+    const double dx = -m.t[0] + c.x * m.t[2], dy = -m.t[1] + c.y * m.t[2];
+    const double d2 = dx * dx + dy * dy;
+    if (d2 < 1e-6) continue;
+    const double along = ((c.fx - rot_x(c).dot(w)) * dx + (c.fy - rot_y(c).dot(w)) * dy) / d2;  // |T| / Z
+    if (along > 0) ratio[k++] = along / -rz;
+  }
+  if (k < kMinGroundCells) return 0.0;
+  std::nth_element(ratio, ratio + k / 2, ratio + k);
+  return ratio[k / 2];
+}
+
 }  // namespace
 
 CameraFrameMotion solve_camera_frame_motion(const float* const* bg_frames, int count) {
@@ -170,15 +204,12 @@ DemoCameraMotion estimate_demo_camera_motion(const std::vector<float>& fg, const
   d.action.assign(nf * 7, 0.0f);
   d.pitch_rad.assign(nf, static_cast<float>(kDefaultPitchRad));
   d.tilt_seen.assign(nf, 0);
+  d.speed_over_height.assign(nf, 0.0f);
   if (nf == 0 || fg.size() < nf * 6 || bg.size() < nf * 128) return d;
   std::vector<CameraFrameMotion> m(nf);
   for (std::size_t t = 1; t < nf; ++t) {
     const float* fr[kMaxPooledFrames];
-    int k = 0;
-    for (long q = static_cast<long>(t) - kPoolFrames; q <= static_cast<long>(t) + kPoolFrames && k < kMaxPooledFrames; ++q) {
-      if (q >= 1 && q < static_cast<long>(nf)) fr[k++] = bg.data() + static_cast<std::size_t>(q) * 128;
-    }
-    m[t] = solve_camera_frame_motion(fr, k);
+    m[t] = solve_camera_frame_motion(fr, pooled_frames(bg, nf, t, fr));
   }
   for (std::size_t t = 0; t < nf; ++t) {
     // The tilt: (sin p, cos p) is perpendicular to the yaw's (Wy, Wz) = (-cos p, sin p) * rate, and
@@ -224,6 +255,12 @@ DemoCameraMotion estimate_demo_camera_motion(const std::vector<float>& fg, const
       a[5] = static_cast<float>(-c.t[1] * cp + c.t[2] * sp);
     }
     a[6] = fg[t * 6 + 3];
+    if (c.ok && c.translating) {
+      const float* fr[kMaxPooledFrames];
+      Cell cells[kCells * kMaxPooledFrames];
+      const int n = gather_cells(fr, pooled_frames(bg, nf, t == 0 && nf > 1 ? 1 : t, fr), cells);
+      d.speed_over_height[t] = static_cast<float>(speed_over_height(cells, n, c, pitch));
+    }
   }
   return d;
 }

@@ -46,7 +46,10 @@ struct DemoCameraMotion {
   // Frame 0 has no motion field and copies frame 1.
   std::vector<float> action;
   std::vector<float> pitch_rad;        // per frame: the tilt the conversion to the heading frame used
-  std::vector<unsigned char> tilt_seen;  // per frame: that tilt came from the camera's own turning
+  std::vector<unsigned char> tilt_seen;  // per frame: that tilt came from the camera's turning or travel
+  // per frame: the camera's speed over its height above the ground (1/s), from the cells that see
+  // the ground below the horizon; 0 where unknown (not translating, too few ground cells).
+  std::vector<float> speed_over_height;
 };
 
 // One frame's motion in the camera frame (x right, y down, z optical), from one motion field

@@ -27,7 +27,7 @@ bool ends_with(const std::string& s, const char* suffix) {
 }
 }  // namespace
 
-DemoInput load_demo(const std::string& path, const double* box, DemoActions actions) {
+DemoInput load_demo(const std::string& path, const double* box, DemoMotion motion) {
   DemoInput d;
   d.description = path.substr(path.rfind('/') + 1);
   if (ends_with(path, ".json")) {
@@ -42,7 +42,7 @@ DemoInput load_demo(const std::string& path, const double* box, DemoActions acti
       if (!in) throw std::runtime_error("the demo's frame file is shorter than its labels say");
       d.frames.push_back(f);
     }
-    d.style = extract_style_from_labels(path, Segmenter::kChangePoints, actions);
+    d.style = extract_style_from_labels(path, Segmenter::kChangePoints, motion);
     return d;
   }
   if (box == nullptr) throw std::runtime_error("a demo video needs the subject's first box: --box x,y,w,h");

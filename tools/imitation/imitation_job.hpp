@@ -17,7 +17,7 @@ namespace imitfilm::imitation {
 // A demo from the simulator's labels file (NAME.json with its exact frames) or from a video and
 // the subject's first box (x, y, w, h; required for a video). `actions`: where a labels file's
 // initial actions come from (a video's are always estimated).
-DemoInput load_demo(const std::string& path, const double* box, DemoActions actions = DemoActions::kLabels);
+DemoInput load_demo(const std::string& path, const double* box, DemoMotion motion = DemoMotion::kLabels);
 // Only a style file: no frames, no curve.
 DemoInput demo_from_style_file(const std::string& path, std::vector<std::uint8_t>& raw);
 // The style file bytes of a demo's extraction.

@@ -19,6 +19,7 @@
 #include "models/weights/shipped.hpp"
 #include "tools/imitation/demo_camera_motion.hpp"
 #include "tools/imitation/demo_segmentation.hpp"
+#include "tools/imitation/demo_subject_orientation.hpp"
 #include "tools/imitation/framing_cut.hpp"
 
 namespace imitfilm::imitation {
@@ -210,22 +211,23 @@ StyleExtraction classify_features(const std::vector<float>& fg, const std::vecto
   return r;
 }
 
-StyleExtraction extract_style_from_labels(const std::string& labels_path, Segmenter segmenter, DemoActions actions) {
-  const models::features::ClipFeatures c = models::features::extract_clip(labels_path);
-  if (actions == DemoActions::kEstimated) {
+StyleExtraction extract_style_from_labels(const std::string& labels_path, Segmenter segmenter, DemoMotion motion) {
+  models::features::ClipFeatures c = models::features::extract_clip(labels_path);
+  if (motion == DemoMotion::kEstimated) {
     const DemoCameraMotion m = estimate_demo_camera_motion(c.fg, c.bg, c.frames);
+    apply_estimated_orientation(c.fg, m, c.frames, 4.0);  // demo_subject_orientation.hpp
     return classify_features(c.fg, c.bg, c.frames, 4.0, true, &m.action, segmenter);
   }
   return classify_features(c.fg, c.bg, c.frames, 4.0, true, &c.action, segmenter);
 }
 
-const char* to_string(DemoActions a) { return a == DemoActions::kEstimated ? "estimated" : "labels"; }
+const char* to_string(DemoMotion a) { return a == DemoMotion::kEstimated ? "estimated" : "labels"; }
 
-bool parse_demo_actions(const char* text, DemoActions& out) {
+bool parse_demo_motion(const char* text, DemoMotion& out) {
   if (text == nullptr) return false;
   const std::string t = text;
   if (t == "labels" || t == "estimated") {
-    out = t == "labels" ? DemoActions::kLabels : DemoActions::kEstimated;
+    out = t == "labels" ? DemoMotion::kLabels : DemoMotion::kEstimated;
     return true;
   }
   return false;
@@ -271,9 +273,11 @@ StyleExtraction extract_style_from_video(const std::string& path, const double b
     ++frames;
   }
   if (frames == 0) throw std::runtime_error("the video '" + path + "' has no frames OpenCV can decode");
-  // A video carries no camera motion: each segment's initial action is estimated from its motion
-  // field (demo_camera_motion.hpp).
+  // A video carries no camera motion and no orientation: each segment's initial action is estimated
+  // from its motion field (demo_camera_motion.hpp), the orientation from the subject's travel with
+  // that motion (demo_subject_orientation.hpp).
   const DemoCameraMotion m = estimate_demo_camera_motion(fg, bg, frames);
+  apply_estimated_orientation(fg, m, frames, fps);
   return classify_features(fg, bg, frames, fps, true, &m.action, segmenter);
 }
 

@@ -35,20 +35,21 @@ enum class Segmenter {
 StyleExtraction classify_features(const std::vector<float>& fg, const std::vector<float>& bg, int frames, double fps,
                                   bool segment = true, const std::vector<float>* action = nullptr,
                                   Segmenter segmenter = Segmenter::kChangePoints);
-// Where each segment's initial action (the demo camera's action at its first snippet) comes from.
-enum class DemoActions {
-  kLabels,     // the simulator's labels: the demo camera's true motion (a simulated demo only)
-  kEstimated,  // estimated from the demo's motion field (demo_camera_motion.hpp): all a video has
+// Where the demo camera's motion (each segment's initial action: the camera's action at its first
+// snippet) and the subject's orientation (the FG feature's (sin, cos)) come from.
+enum class DemoMotion {
+  kLabels,     // the simulator's labels: the true camera motion and orientation (a simulated demo only)
+  kEstimated,  // estimated from the video (demo_camera_motion.hpp, demo_subject_orientation.hpp): all a video has
 };
-const char* to_string(DemoActions a);
+const char* to_string(DemoMotion a);
 // "labels" or "estimated"; false for anything else.
-bool parse_demo_actions(const char* text, DemoActions& out);
+bool parse_demo_motion(const char* text, DemoMotion& out);
 
 // From the simulator's labels file and exact frames (the features the models were trained on).
 StyleExtraction extract_style_from_labels(const std::string& labels_path, Segmenter segmenter = Segmenter::kChangePoints,
-                                          DemoActions actions = DemoActions::kLabels);
+                                          DemoMotion motion = DemoMotion::kLabels);
 // From a 640x480 video and the subject's first box (x, y, w, h, top-left, pixels): median flow;
-// the initial actions are estimated (DemoActions::kEstimated).
+// the camera motion and the subject's orientation are estimated (DemoMotion::kEstimated).
 StyleExtraction extract_style_from_video(const std::string& video_path, const double box[4],
                                          Segmenter segmenter = Segmenter::kChangePoints);
 

@@ -29,6 +29,7 @@
 #include "sim/dataset/clip_writer.hpp"
 #include "tools/common/command.hpp"
 #include "tools/imitation/demo_camera_motion.hpp"
+#include "tools/imitation/demo_subject_orientation.hpp"
 #include "tools/imitation/imitation_job.hpp"
 #include "tools/imitfilm/apps.hpp"
 #if defined(IMITFILM_HAVE_TRAINER)
@@ -52,8 +53,8 @@ constexpr cli::OptionSpec kOptions[] = {
     {"no-baseline", cli::OptionKind::kFlag, "skip the scratch baseline (Huang et al. 2019) of the mixed demos"},
     {"baseline-single", cli::OptionKind::kFlag, "also fly the scratch baseline for the single-style demos"},
     {"baseline-steps", cli::OptionKind::kValue, "the scratch baseline's training steps per segment (default 300)"},
-    {"demo-actions", cli::OptionKind::kValue,
-     "each demo segment's initial action from the demo's labels (default) or estimated from its video as for a plain video: labels|estimated"},
+    {"demo-motion", cli::OptionKind::kValue,
+     "the demo camera's motion (each segment's initial action) and the subject's orientation from the demo's labels (default) or estimated from its video as for a plain video: labels|estimated"},
 };
 constexpr std::size_t kNumOptions = sizeof kOptions / sizeof kOptions[0];
 
@@ -114,7 +115,7 @@ void print_segments(std::FILE* f, const char* who, const std::vector<imitation::
 // Trains one scratch network per segment of the demo's style file and flies them in the same
 // scene as the proposed model (its files in DIR/baseline). Any failure is the baseline's error only.
 void fly_baseline(const imitation::DemoInput& demo, const std::string& dir, const imitation::JobOptions& proposed,
-                  int steps, imitation::DemoActions actions, BaselineRow& b) {
+                  int steps, imitation::DemoMotion motion, BaselineRow& b) {
 #if defined(IMITFILM_HAVE_TRAINER)
   namespace tr = models::trainer;
   try {
@@ -128,11 +129,13 @@ void fly_baseline(const imitation::DemoInput& demo, const std::string& dir, cons
       throw std::runtime_error("the shipped float models are not the ones that made the style file (digest differs)");
     }
     // The demo's training features (the same extraction as the dataset's: exact frames, ground-truth
-    // boxes, the labels' camera actions, or with --demo-actions estimated the actions estimated from
-    // the video, as the proposed flight's initial actions are).
+    // boxes, the labels' camera actions and orientation, or with --demo-motion estimated those
+    // estimated from the video, as the proposed flight's are).
     models::features::ClipFeatures clip = models::features::extract_clip(dir + "/demo.json");
-    if (actions == imitation::DemoActions::kEstimated) {
-      clip.action = imitation::estimate_demo_camera_motion(clip.fg, clip.bg, clip.frames).action;
+    if (motion == imitation::DemoMotion::kEstimated) {
+      const imitation::DemoCameraMotion m = imitation::estimate_demo_camera_motion(clip.fg, clip.bg, clip.frames);
+      clip.action = m.action;
+      imitation::apply_estimated_orientation(clip.fg, m, clip.frames, kDemoFps);
     }
     const std::string bdir = dir + "/baseline";
     make_dir(bdir);
@@ -181,13 +184,13 @@ void fly_baseline(const imitation::DemoInput& demo, const std::string& dir, cons
   (void)dir;
   (void)proposed;
   (void)steps;
-  (void)actions;
+  (void)motion;
   b.error = "this build has no trainer (IMITFILM_TRAINER off): no scratch baseline";
 #endif
 }
 
 FlightRow fly_one(const std::optional<sim::Style>& style, std::uint64_t demo_seed, std::uint64_t scene_seed, double duration,
-                  const std::string& dir, double framing_gain, int baseline_steps, imitation::DemoActions actions) {
+                  const std::string& dir, double framing_gain, int baseline_steps, imitation::DemoMotion motion) {
   FlightRow row;
   row.demo_style = style ? sim::to_string(*style) : "mixed";
   row.demo_seed = demo_seed;
@@ -212,7 +215,7 @@ FlightRow fly_one(const std::optional<sim::Style>& style, std::uint64_t demo_see
       if (i > 0) row.true_cuts_s.push_back(segs[i].start_s);
     }
     row.true_styles = true_styles;
-    imitation::DemoInput demo = imitation::load_demo(dir + "/demo.json", nullptr, actions);
+    imitation::DemoInput demo = imitation::load_demo(dir + "/demo.json", nullptr, motion);
     demo.description = row.demo_style + " demo, seed " + std::to_string(demo_seed);
     row.found_cuts_s = demo.style.cut_t_s;
     row.demo_classified = demo.style.file.n_segments == true_styles.size();
@@ -237,7 +240,7 @@ FlightRow fly_one(const std::optional<sim::Style>& style, std::uint64_t demo_see
     row.geometric = r.verdict.geometric_ok;
     row.safety = film::to_string(r.flight.final_state);
     if (!r.replay_identical) row.error = "replay differs";
-    if (baseline_steps > 0) fly_baseline(demo, dir, o, baseline_steps, actions, row.baseline);
+    if (baseline_steps > 0) fly_baseline(demo, dir, o, baseline_steps, motion, row.baseline);
   } catch (const std::exception& e) {
     row.error = e.what();
   }
@@ -289,9 +292,9 @@ int run(int argc, char** argv) {
   }
   const int mixed_steps = args.has("no-baseline") ? 0 : static_cast<int>(baseline_steps);
   const int single_steps = args.has("baseline-single") ? mixed_steps : 0;
-  imitation::DemoActions actions = imitation::DemoActions::kLabels;
-  if (args.has("demo-actions") && !imitation::parse_demo_actions(args.value("demo-actions"), actions)) {
-    return fail(cli::kExitUsage, cmd, "--demo-actions wants labels or estimated, got '%s'", args.value("demo-actions"));
+  imitation::DemoMotion motion = imitation::DemoMotion::kLabels;
+  if (args.has("demo-motion") && !imitation::parse_demo_motion(args.value("demo-motion"), motion)) {
+    return fail(cli::kExitUsage, cmd, "--demo-motion wants labels or estimated, got '%s'", args.value("demo-motion"));
   }
   std::vector<sim::Style> styles;
   const std::string list = args.value_or("styles", "fly-by,fly-through,follow,orbiting,super-dolly");
@@ -314,7 +317,7 @@ int run(int argc, char** argv) {
     for (long long k = 0; k < scenes; ++k) {
       const std::uint64_t demo_seed = off + 100 + static_cast<std::uint64_t>(k), scene_seed = off + 1000 + static_cast<std::uint64_t>(k);
       const std::string dir = out + "/" + sim::to_string(st) + "_" + std::to_string(k);
-      rows.push_back(fly_one(st, demo_seed, scene_seed, duration, dir, gain, single_steps, actions));
+      rows.push_back(fly_one(st, demo_seed, scene_seed, duration, dir, gain, single_steps, motion));
       const FlightRow& r = rows.back();
       if (!args.json()) {
         std::fprintf(stderr, "  %-12s demo %3llu scene %4llu: %s, geometric %s%s%s (%.1f s)\n", r.demo_style.c_str(),
@@ -330,7 +333,7 @@ int run(int argc, char** argv) {
   }
   for (long long k = 0; k < mixed; ++k) {
     const std::uint64_t demo_seed = off + 500 + static_cast<std::uint64_t>(k), scene_seed = off + 2000 + static_cast<std::uint64_t>(k);
-    rows.push_back(fly_one(std::nullopt, demo_seed, scene_seed, 36.0, out + "/mixed_" + std::to_string(k), gain, mixed_steps, actions));
+    rows.push_back(fly_one(std::nullopt, demo_seed, scene_seed, 36.0, out + "/mixed_" + std::to_string(k), gain, mixed_steps, motion));
     const FlightRow& r = rows.back();
     if (!args.json()) {
       std::fprintf(stderr, "  mixed        demo %3llu scene %4llu: %zu segments%s%s (%.1f s)\n",
@@ -420,10 +423,9 @@ int run(int argc, char** argv) {
   const std::string md_path = out + "/closed_loop.md";
   if (std::FILE* md = std::fopen(md_path.c_str(), "w")) {
     std::fprintf(md, "# Closed-loop imitation (imitfilm closed-loop)\n\n%lld demos per style, each imitated in a new scene; %.0f s wall.\n"
-                 "Each demo segment's initial action: %s.\n\n",
+                 "The demo camera's motion (each segment's initial action) and the subject's orientation: %s.\n\n",
                  scenes, wall,
-                 actions == imitation::DemoActions::kLabels ? "the demo camera's true motion (labels)"
-                                                            : "estimated from the demo video's motion field");
+                 motion == imitation::DemoMotion::kLabels ? "the labels' truth" : "estimated from the demo video");
     std::fprintf(md, "| style | flights | demo classified | footage classified as the demo's style | geometric judge passes | live self-check agreement |\n|---|---|---|---|---|---|\n");
     for (const sim::Style st : styles) {
       const Agg& a = agg[static_cast<std::size_t>(st)];
@@ -484,7 +486,7 @@ int run(int argc, char** argv) {
     cli::JsonWriter w(stdout, true);
     w.begin_object();
     w.field("scenes_per_style", scenes);
-    w.field("demo_actions", imitation::to_string(actions));
+    w.field("demo_motion", imitation::to_string(motion));
     w.key("styles").begin_array();
     for (const sim::Style st : styles) {
       const Agg& a = agg[static_cast<std::size_t>(st)];

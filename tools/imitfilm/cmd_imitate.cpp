@@ -31,8 +31,8 @@ constexpr cli::OptionSpec kOptions[] = {
     {"scene-seed", cli::OptionKind::kValue, "seed of the new scene to film (default 1)"},
     {"out", cli::OptionKind::kValue, "folder for the files (created)"},
     {"framing-gain", cli::OptionKind::kValue, "share of the framing error corrected per frame, 0..1 (default 0.5)"},
-    {"demo-actions", cli::OptionKind::kValue,
-     "with a labels file: the demo camera's initial actions from the labels (default) or estimated from the video as for a plain video: labels|estimated"},
+    {"demo-motion", cli::OptionKind::kValue,
+     "with a labels file: the demo camera's motion (initial actions) and the subject's orientation from the labels (default) or estimated from the video as for a plain video: labels|estimated"},
 };
 constexpr std::size_t kNumOptions = sizeof kOptions / sizeof kOptions[0];
 
@@ -75,9 +75,9 @@ int run(int argc, char** argv) {
   if (have_box && !(box[2] >= 6 && box[3] >= 6 && box[0] >= 0 && box[1] >= 0 && box[0] + box[2] <= 640 && box[1] + box[3] <= 480)) {
     return fail(cli::kExitUsage, cmd, "the box %g,%g,%g,%g does not lie inside the 640x480 image", box[0], box[1], box[2], box[3]);
   }
-  imitation::DemoActions actions = imitation::DemoActions::kLabels;
-  if (args.has("demo-actions") && !imitation::parse_demo_actions(args.value("demo-actions"), actions)) {
-    return fail(cli::kExitUsage, cmd, "--demo-actions wants labels or estimated, got '%s'", args.value("demo-actions"));
+  imitation::DemoMotion motion = imitation::DemoMotion::kLabels;
+  if (args.has("demo-motion") && !imitation::parse_demo_motion(args.value("demo-motion"), motion)) {
+    return fail(cli::kExitUsage, cmd, "--demo-motion wants labels or estimated, got '%s'", args.value("demo-motion"));
   }
   tools::register_apps();
   imitation::DemoInput demo;
@@ -86,7 +86,7 @@ int run(int argc, char** argv) {
     if (style_file != nullptr) {
       demo = imitation::demo_from_style_file(style_file, raw);
     } else {
-      demo = imitation::load_demo(demo_path, have_box ? box : nullptr, actions);
+      demo = imitation::load_demo(demo_path, have_box ? box : nullptr, motion);
       raw = imitation::style_file_bytes(demo.style.file);
     }
   } catch (const std::exception& e) {

@@ -7,9 +7,10 @@
 //   --labels: the simulator's labels (boxes and orientation, as the paper used corrected
 //             detections) and its exact luma frames; the same features the models were trained on.
 //   --box:    the operator's first box; the subject is then tracked by median flow and its
-//             orientation is unknown (taken as facing the camera).
-// Each segment's initial action (the demo camera's action where it starts) comes from the labels,
-// or is estimated from the motion field (always for a video; --demo-actions estimated for labels).
+//             orientation estimated from its travel (demo_subject_orientation.hpp).
+// Each segment's initial action (the demo camera's action where it starts) and the subject's
+// orientation come from the labels, or are estimated from the video (always for a video;
+// --demo-motion estimated for labels).
 
 #include <cerrno>
 #include <cstdio>
@@ -32,8 +33,8 @@ constexpr cli::OptionSpec kOptions[] = {
     {"labels", cli::OptionKind::kValue, "the simulator's labels file of the demo (boxes, orientation, exact frames)"},
     {"out", cli::OptionKind::kValue, "write the style file here (FILE.style)"},
     {"paper-rule", cli::OptionKind::kFlag, "segment by the paper's running 0.6 drop rule instead of the best segmentation"},
-    {"demo-actions", cli::OptionKind::kValue,
-     "with --labels: each segment's initial action from the labels (default) or estimated from the motion field as for a video: labels|estimated"},
+    {"demo-motion", cli::OptionKind::kValue,
+     "with --labels: the camera's motion (each segment's initial action) and the subject's orientation from the labels (default) or estimated from the video as for a plain video: labels|estimated"},
 };
 constexpr std::size_t kNumOptions = sizeof kOptions / sizeof kOptions[0];
 
@@ -66,15 +67,15 @@ int run(int argc, char** argv) {
     return fail(cli::kExitUsage, cmd, "the box %g,%g,%g,%g does not lie inside the 640x480 image (or is under 6 px)", box[0],
                 box[1], box[2], box[3]);
   }
-  imitation::DemoActions actions = imitation::DemoActions::kLabels;
-  if (args.has("demo-actions") && !imitation::parse_demo_actions(args.value("demo-actions"), actions)) {
-    return fail(cli::kExitUsage, cmd, "--demo-actions wants labels or estimated, got '%s'", args.value("demo-actions"));
+  imitation::DemoMotion motion = imitation::DemoMotion::kLabels;
+  if (args.has("demo-motion") && !imitation::parse_demo_motion(args.value("demo-motion"), motion)) {
+    return fail(cli::kExitUsage, cmd, "--demo-motion wants labels or estimated, got '%s'", args.value("demo-motion"));
   }
-  if (labels == nullptr) actions = imitation::DemoActions::kEstimated;  // a video has no labels
+  if (labels == nullptr) motion = imitation::DemoMotion::kEstimated;  // a video has no labels
   imitation::StyleExtraction ex;
   try {
     const auto segmenter = args.has("paper-rule") ? imitation::Segmenter::kPaperRule : imitation::Segmenter::kChangePoints;
-    ex = labels != nullptr ? imitation::extract_style_from_labels(labels, segmenter, actions)
+    ex = labels != nullptr ? imitation::extract_style_from_labels(labels, segmenter, motion)
                            : imitation::extract_style_from_video(video, box, segmenter);
   } catch (const std::exception& e) {
     // A file that cannot be read is an I/O problem; anything else is bad input.
@@ -126,7 +127,7 @@ int run(int argc, char** argv) {
       w.end_object();
     }
     w.end_array();
-    w.field("demo_actions", imitation::to_string(actions));
+    w.field("demo_motion", imitation::to_string(motion));
     if (out_path != nullptr) w.field("style_file", out_path);
     w.end_object();
     w.finish();
