@@ -1,4 +1,4 @@
-// imitfilm imitate (--style-file F | --demo FILE [--box x,y,w,h]) --scene-seed N --out DIR [--json]
+// imitfilm imitate (--style-file F | --demo FILE [--box x,y,w,h]) --scene-seed N --out DIR [--demo-motion labels|estimated] [--json]
 //
 // One-shot imitation in simulation (issue 8): the demo's style (from a style file, the simulator's
 // labels of a demo, or a demo video with the subject's first box), then the flight core's filming
@@ -43,7 +43,7 @@ int run(int argc, char** argv) {
   cli::Args args;
   if (!args.parse(argc, argv, 1, kOptions, kNumOptions)) return fail(cli::kExitUsage, cmd, "%s", args.error());
   if (args.help()) {
-    cli::print_help(cmd, "(--style-file F | --demo FILE [--box x,y,w,h]) --scene-seed N --out DIR [--json]",
+    cli::print_help(cmd, "(--style-file F | --demo FILE [--box x,y,w,h]) --scene-seed N --out DIR [--demo-motion labels|estimated] [--json]",
                     "Flies the simulated drone in a new scene, imitating the demo's style segment by segment, over\n"
                     "the DJI link on a pseudo-terminal, on the flight core's runtime. Writes captured.avi,\n"
                     "side_by_side.avi (with a demo), flight.log, report.html and its plots.",

@@ -1,4 +1,4 @@
-// imitfilm style --video FILE [--box x,y,w,h | --labels FILE] [--out FILE.style] [--json]
+// imitfilm style --video FILE [--box x,y,w,h | --labels FILE [--demo-motion labels|estimated]] [--out FILE.style] [--json]
 //
 // Style extraction from one demo video (paper sections 4.1-4.2 and 4.5): per-frame features, 8-frame
 // snippets every 4 frames, the shipped integer autoencoders and style network (the same code the
@@ -43,7 +43,7 @@ int run(int argc, char** argv) {
   cli::Args args;
   if (!args.parse(argc, argv, 1, kOptions, kNumOptions)) return fail(cli::kExitUsage, cmd, "%s", args.error());
   if (args.help()) {
-    cli::print_help(cmd, "--video FILE [--box x,y,w,h | --labels FILE] [--out FILE.style] [--json]",
+    cli::print_help(cmd, "--video FILE [--box x,y,w,h | --labels FILE [--demo-motion labels|estimated]] [--out FILE.style] [--json]",
                     "Extracts the filming style of a demo video: the per-snippet probability curve of the five\n"
                     "styles, the single-style segments (the best segmentation of the whole demo by the style\n"
                     "network, or with --paper-rule the paper's 0.6 drop rule), and a style file with each\n"
