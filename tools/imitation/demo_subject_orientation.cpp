@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include "sim/geometry/camera.hpp"
 
@@ -11,8 +12,8 @@ namespace imitfilm::imitation {
 
 namespace {
 // The direction of travel is the slope of a straight-line fit to the feet's track over this many
-// frames either side (3 s at 4 fps), when the subject moves at least kMinSpeed camera heights per
-// second over it (0.04: 0.2 m/s under a camera 5 m up).
+// frames either side (3 s at 4 fps), when the subject moves at least kMinSpeedHeights_s camera
+// heights per second over it (0.04: 0.2 m/s under a camera 5 m up).
 constexpr int kTravelWindowFrames = 6;
 constexpr double kMinSpeedHeights_s = 0.04;
 constexpr double kHorizonRz = -0.02;  // feet rays above this do not meet the ground in front
@@ -44,7 +45,7 @@ SubjectOrientation estimate_subject_orientation(const std::vector<float>& fg, co
       yaw += static_cast<double>(a[2]) * dt;
       const double soh = camera.speed_over_height[t];
       const Eigen::Vector2d v_h(a[3], a[4]);  // forward, left
-      c += soh * dt * Eigen::Vector2d(std::cos(yaw) * v_h.x() - std::sin(yaw) * v_h.y(), std::sin(yaw) * v_h.x() + std::cos(yaw) * v_h.y());
+      c += soh * dt * (Eigen::Rotation2Dd(yaw) * v_h);
     }
     cam[t] = c;
     const float* b = fg.data() + t * 6;
@@ -56,7 +57,7 @@ SubjectOrientation estimate_subject_orientation(const std::vector<float>& fg, co
     if (r.z() > kHorizonRz) continue;
     const Eigen::Vector3d g = r / -r.z();  // on the ground, camera heights
     if (g.head<2>().norm() > kMaxFeetHeights) continue;
-    feet[t] = c + Eigen::Vector2d(std::cos(yaw) * g.x() - std::sin(yaw) * g.y(), std::sin(yaw) * g.x() + std::cos(yaw) * g.y());
+    feet[t] = c + Eigen::Rotation2Dd(yaw) * g.head<2>();
     seen[t] = 1;
   }
   // Per frame: the travel direction (line fit over the window), then phi = travel - bearing(subject
