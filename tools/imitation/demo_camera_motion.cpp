@@ -131,11 +131,12 @@ int pooled_frames(const std::vector<float>& bg, std::size_t nf, std::size_t t, c
 double speed_over_height(const Cell* cells, int n, const CameraFrameMotion& m, double pitch) {
   if (!m.ok || !m.translating) return 0.0;
   const Eigen::Vector3d w(m.w[0], m.w[1], m.w[2]);
+  const Eigen::Vector3d up_in_camera = heading_from_camera(pitch).row(2);
   double ratio[kCells * kMaxPooledFrames];
   int k = 0;
   for (int i = 0; i < n; ++i) {
     const Cell& c = cells[i];
-    const double rz = -c.y * std::cos(pitch) + std::sin(pitch);
+    const double rz = up_in_camera.dot(Eigen::Vector3d(c.x, c.y, 1.0));
     if (rz > -0.05) continue;  // at or above the horizon: not the ground
     const double dx = -m.t[0] + c.x * m.t[2], dy = -m.t[1] + c.y * m.t[2];
     const double d2 = dx * dx + dy * dy;
@@ -149,6 +150,12 @@ double speed_over_height(const Cell* cells, int n, const CameraFrameMotion& m, d
 }
 
 }  // namespace
+
+Eigen::Matrix3d heading_from_camera(double pitch_rad) {
+  sim::CameraPose pose;
+  pose.pitch_rad = pitch_rad;
+  return pose.rotation_world_from_camera();  // yaw 0: the world frame is the heading frame
+}
 
 CameraFrameMotion solve_camera_frame_motion(const float* const* bg_frames, int count) {
   Cell cells[kCells * kMaxPooledFrames];
@@ -242,17 +249,17 @@ DemoCameraMotion estimate_demo_camera_motion(const std::vector<float>& fg, const
     }
     d.pitch_rad[t] = static_cast<float>(pitch);
     const CameraFrameMotion& c = m[t == 0 && nf > 1 ? 1 : t];
-    const double sp = std::sin(pitch), cp = std::cos(pitch);
     float* a = d.action.data() + t * 7;
     if (c.ok) {
-      // Camera axes in the heading frame: x right = (0, -1, 0), y down = (sin p, 0, -cos p),
-      // z optical = (cos p, 0, sin p).
-      a[0] = 0.0f;  // w.x = c.w[1] sp + c.w[2] cp, zero by the tilt's choice: a gimbal does not roll
-      a[1] = static_cast<float>(-c.w[0]);
-      a[2] = static_cast<float>(-c.w[1] * cp + c.w[2] * sp);
-      a[3] = static_cast<float>(c.t[1] * sp + c.t[2] * cp);
-      a[4] = static_cast<float>(-c.t[0]);
-      a[5] = static_cast<float>(-c.t[1] * cp + c.t[2] * sp);
+      const Eigen::Matrix3d r = heading_from_camera(pitch);
+      const Eigen::Vector3d w = r * Eigen::Vector3d(c.w[0], c.w[1], c.w[2]);
+      const Eigen::Vector3d v = r * Eigen::Vector3d(c.t[0], c.t[1], c.t[2]);
+      a[0] = 0.0f;  // w.x is zero by the tilt's choice: a gimbal does not roll
+      a[1] = static_cast<float>(w.y());
+      a[2] = static_cast<float>(w.z());
+      a[3] = static_cast<float>(v.x());
+      a[4] = static_cast<float>(v.y());
+      a[5] = static_cast<float>(v.z());
     }
     a[6] = fg[t * 6 + 3];
     if (c.ok && c.translating) {

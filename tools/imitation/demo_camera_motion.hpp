@@ -33,6 +33,8 @@
 #include <cstddef>
 #include <vector>
 
+#include <Eigen/Core>
+
 namespace imitfilm::imitation {
 
 // The tilt assumed where the motion does not show it: the median gimbal pitch of the simulator's
@@ -62,6 +64,10 @@ struct CameraFrameMotion {
   double residual = 0.0;    // RMS of the unexplained flow, normalised units per second
 };
 CameraFrameMotion solve_camera_frame_motion(const float* const* bg_frames, int count);
+
+// Columns: the camera's axes (x right, y down, z optical) in the heading frame of a camera tilted by
+// `pitch_rad` (sim/README.md, "Frames"; sim::CameraPose with yaw 0).
+Eigen::Matrix3d heading_from_camera(double pitch_rad);
 
 // Every frame of a demo: fg frames x 6, bg frames x 128 (classify_features' inputs).
 DemoCameraMotion estimate_demo_camera_motion(const std::vector<float>& fg, const std::vector<float>& bg, int frames);

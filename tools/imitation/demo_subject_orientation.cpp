@@ -51,9 +51,7 @@ SubjectOrientation estimate_subject_orientation(const std::vector<float>& fg, co
     const float* b = fg.data() + t * 6;
     if (!(b[2] > 0.0f && b[3] > 0.0f)) continue;
     const double x = (b[0] * 640.0 - 319.5) / f_px, y = ((b[1] + 0.5 * b[3]) * 480.0 - 239.5) / f_px;
-    const double p = camera.pitch_rad[t];
-    // The feet ray in the heading frame: x C_x + y C_y + C_z (demo_camera_motion.cpp's axes).
-    const Eigen::Vector3d r(y * std::sin(p) + std::cos(p), -x, -y * std::cos(p) + std::sin(p));
+    const Eigen::Vector3d r = heading_from_camera(camera.pitch_rad[t]) * Eigen::Vector3d(x, y, 1.0);  // the feet ray
     if (r.z() > kHorizonRz) continue;
     const Eigen::Vector3d g = r / -r.z();  // on the ground, camera heights
     if (g.head<2>().norm() > kMaxFeetHeights) continue;
