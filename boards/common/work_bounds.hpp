@@ -82,9 +82,9 @@ inline constexpr std::uint32_t kGridCells = 8 * 8;
 inline constexpr std::uint32_t kTracksPerCell = 16;
 inline constexpr std::uint32_t kBackgroundTracks = kGridCells * kTracksPerCell;  // 1024
 inline constexpr std::uint32_t kKltMotionField = 2 * kBackgroundTracks;
-// Subject tracker: at most a 12 x 12 grid of points in the box (SubjectTracker::kMaxPoints),
-// forward and backward. Unit: KLT point tracks.
-inline constexpr std::uint32_t kSubjectPoints = 12 * 12;
+// Subject tracker: at most a 12 x 12 grid of points in the box and the 16 of the background ring
+// beside it (SubjectTracker::kMaxTracked), forward and backward. Unit: KLT point tracks.
+inline constexpr std::uint32_t kSubjectPoints = 12 * 12 + 16;
 inline constexpr std::uint32_t kSubjectTrack = 2 * kSubjectPoints;
 // Snippet embeddings (DESIGN.md section 5): the two autoencoders' encoders over the 8-frame window,
 // background LSTM 128 -> 64 and foreground LSTM 6 -> 32. An LSTM step is 4 gates x hidden x

@@ -39,6 +39,7 @@ FrontEndStatus FrontEnd::start(const klt::ImageView& frame, const PixelBox& box)
   width_ = frame.width;
   height_ = frame.height;
   cur_ = 0;
+  subject_.reset();  // the operator's box starts a new track
   if (!subject_.set_box(box, width_, height_)) return FrontEndStatus::kBadBox;
   if (tracks_.reset(pyr_[0], klt_box()) != klt::Status::kOk) return FrontEndStatus::kKltError;
   started_ = true;

@@ -110,7 +110,7 @@ TEST(Boards, WorkBoundCapacitiesMatchTheirComponents) {
   EXPECT_EQ(b::work::kGridCells, static_cast<std::uint32_t>(klt::kGridCells));
   EXPECT_EQ(b::work::kTracksPerCell, static_cast<std::uint32_t>(tc.max_per_cell));
   EXPECT_EQ(b::work::kPyramidLevelsAboveBase, static_cast<std::uint32_t>(kp.levels));
-  EXPECT_EQ(b::work::kSubjectPoints, static_cast<std::uint32_t>(imitfilm::film::SubjectTracker::kMaxPoints));
+  EXPECT_EQ(b::work::kSubjectPoints, static_cast<std::uint32_t>(imitfilm::film::SubjectTracker::kMaxTracked));
   EXPECT_EQ(b::work::kDjiBaud, imitfilm::hal::serial::kDefaultBaud);
   EXPECT_EQ(b::work::kHealth, rt::kMaxTasks + rt::kMaxGroups);
   EXPECT_LE(b::kTaskCount, rt::kMaxTasks);
@@ -121,7 +121,7 @@ TEST(Boards, WorkBoundsRecomputed) {
   EXPECT_EQ(b::work::kDjiLink, 2u * (230400u / 10u / 100u));
   EXPECT_EQ(b::work::kCanLink, 1'000'000u / 100u / 75u);
   EXPECT_EQ(b::work::kKltMotionField, 2u * 8u * 8u * 16u);
-  EXPECT_EQ(b::work::kSubjectTrack, 2u * 144u);
+  EXPECT_EQ(b::work::kSubjectTrack, 2u * (144u + 16u));  // the 12 x 12 grid and the background ring
   // LSTM: 4 gates x hidden x (in + hidden) per step, 8 steps; 128->64 and 6->32.
   EXPECT_EQ(b::work::kSnippetEncoders, 8u * (4u * 64u * (128u + 64u) + 4u * 32u * (6u + 32u)));
   EXPECT_EQ(b::work::kSnippetEncoders, 432'128u);

@@ -1,8 +1,11 @@
-// PER-001..PER-003 median-flow subject tracking on the project's KLT: follows a textured subject
-// that moves and grows over a different background, reports loss, refuses bad boxes.
+// PER-001..PER-005 median-flow subject tracking on the project's KLT: follows a textured subject
+// that moves and grows over a different background, reports loss, refuses bad boxes, and stays on a
+// flat, thin subject that the camera holds still while the textured ground slides past, and repeats
+// itself when started again.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <memory>
 #include <vector>
 
@@ -61,6 +64,116 @@ TEST(SubjectTracker, PER003_BadBoxesAreRefused) {
   EXPECT_FALSE(tr.set_box({NAN, 200, 40, 40}, kW, kH));
   EXPECT_EQ(tr.state(), TrackerState::kNoBox);
   EXPECT_FALSE(tr.configure({1, 0.1f, 8, 1.35f, 6.0f}));
+  SubjectTrackerConfig bad;
+  bad.fine_levels = -1;
+  EXPECT_FALSE(tr.configure(bad));
+  bad = SubjectTrackerConfig{};
+  bad.background_tol = NAN;
+  EXPECT_FALSE(tr.configure(bad));
+}
+
+// A filmed person as the renderer draws one: flat shades (no texture of its own), a silhouette that
+// fills about half of its box (torso, head, two legs), over the textured ground shifted by pan_px.
+void render_person(std::vector<std::uint8_t>& img, float cx, float cy, float w, float h, float pan_px) {
+  render(img, cx, cy, 0, 0, 1.0f, pan_px);
+  for (int y = 0; y < kH; ++y) {
+    for (int x = 0; x < kW; ++x) {
+      const float u = (static_cast<float>(x) - cx) / w, v = (static_cast<float>(y) - cy) / h;  // -0.5..0.5 in the box
+      const bool head = u * u + (v + 0.4f) * (v + 0.4f) * 4.0f < 0.02f;
+      const bool torso = std::abs(u) < 0.3f && v > -0.3f && v < 0.1f;
+      const bool legs = v >= 0.1f && v < 0.5f && std::abs(u) > 0.05f && std::abs(u) < 0.22f;
+      if (head) img[y * kW + x] = 30;
+      if (torso) img[y * kW + x] = 70;
+      if (legs) img[y * kW + x] = 45;
+    }
+  }
+}
+
+// Tracks the still person of render_person over ground panning 5 px a frame for 12 frames; returns
+// how far the box's centre ended from the person's and its height over the true height.
+void track_still_person_over_panning_ground(const SubjectTrackerConfig& cfg, float& centre_error_px, float& height_ratio) {
+  auto prev = std::make_unique<klt::Pyramid>();
+  auto next = std::make_unique<klt::Pyramid>();
+  std::vector<std::uint8_t> img;
+  klt::KltParams p;
+  SubjectTracker tr;
+  ASSERT_TRUE(tr.configure(cfg));
+  const float cx = 320, cy = 240, w = 26, h = 64;
+  ASSERT_TRUE(tr.set_box({cx, cy, w, h}, kW, kH));
+  render_person(img, cx, cy, w, h, 0.0f);
+  ASSERT_EQ(prev->build({img.data(), kW, kH, kW}, p.levels, p.win), klt::Status::kOk);
+  for (int f = 1; f <= 12 && tr.state() == TrackerState::kTracking; ++f) {
+    render_person(img, cx, cy, w, h, 5.0f * static_cast<float>(f));
+    ASSERT_EQ(next->build({img.data(), kW, kH, kW}, p.levels, p.win), klt::Status::kOk);
+    tr.step(*prev, *next, p);
+    std::swap(prev, next);
+  }
+  centre_error_px = tr.state() == TrackerState::kTracking ? std::hypot(tr.box().cx - cx, tr.box().cy - cy) : 1e9f;
+  height_ratio = tr.box().h / h;
+}
+
+TEST(SubjectTracker, PER004_StaysOnAFlatSubjectWhileTheGroundSlidesPast) {
+  float err = 0, ratio = 0;
+  track_still_person_over_panning_ground(SubjectTrackerConfig{}, err, ratio);
+  EXPECT_LT(err, 4.0f);  // measured 2.4 px after a 60 px pan
+  EXPECT_NEAR(ratio, 1.0f, 0.1f);
+  // The same with the tracker as it was before the background ring and the base-level tracking (the
+  // full pyramid, every point kept): the box goes with the ground. This is what the test guards.
+  SubjectTrackerConfig old;
+  old.reject_background = false;
+  old.fine_levels = 3;
+  float old_err = 0, old_ratio = 0;
+  track_still_person_over_panning_ground(old, old_err, old_ratio);
+  std::printf("PER-004: box centre %.2f px off, height x%.3f (without ring and base level: %.2f px, x%.3f)\n", err, ratio, old_err,
+              old_ratio);
+  EXPECT_GT(old_err, 10.0f);
+}
+
+// PER-005: a track started again (reset, or configure, then the same first box) gives the same boxes
+// bit for bit as the first time: the one piece of history a step uses (the box's last move) is
+// forgotten, so a flight and its replay in the same process agree.
+TEST(SubjectTracker, PER005_ATrackStartedAgainRepeatsItselfBitForBit) {
+  auto prev = std::make_unique<klt::Pyramid>();
+  auto next = std::make_unique<klt::Pyramid>();
+  std::vector<std::uint8_t> img;
+  klt::KltParams p;
+  SubjectTracker tr;
+  const PixelBox first{320, 240, 26, 64};
+  // A textured subject moves right 9 px a frame over ground panning 2 px a frame: the track ends 72
+  // px from where it began, so a last move left over from it would be large, and the next first step
+  // would take the full pyramid instead of the base level a new track starts on.
+  const auto run = [&](std::vector<float>& out) {
+    ASSERT_TRUE(tr.set_box(first, kW, kH));
+    render(img, first.cx, first.cy, first.w, first.h, 1.0f, 0.0f);
+    ASSERT_EQ(prev->build({img.data(), kW, kH, kW}, p.levels, p.win), klt::Status::kOk);
+    for (int f = 1; f <= 8; ++f) {
+      render(img, first.cx + 9.0f * static_cast<float>(f), first.cy, first.w, first.h, 1.0f, 2.0f * static_cast<float>(f));
+      ASSERT_EQ(next->build({img.data(), kW, kH, kW}, p.levels, p.win), klt::Status::kOk);
+      tr.step(*prev, *next, p);
+      out.insert(out.end(), {tr.box().cx, tr.box().cy, tr.box().w, tr.box().h});
+      std::swap(prev, next);
+    }
+  };
+  std::vector<float> a, b, c;
+  run(a);
+  ASSERT_EQ(tr.state(), TrackerState::kTracking);
+  tr.reset();
+  EXPECT_EQ(tr.state(), TrackerState::kNoBox);
+  run(b);
+  ASSERT_TRUE(tr.configure(SubjectTrackerConfig{}));
+  run(c);
+  EXPECT_EQ(a, b);
+  EXPECT_EQ(a, c);
+  // Without the reset (a box given while tracking, as a detector gives one) the last move is kept:
+  // here the first step then takes the full pyramid and comes out otherwise. This is why
+  // FrontEnd::start resets.
+  std::vector<float> d;
+  ASSERT_EQ(tr.state(), TrackerState::kTracking);
+  run(d);
+  EXPECT_NE(a, d);
+  // It followed the subject (measured 66 of its 72 px: the first step, on the base level, falls
+  // short of a 9 px move; what it lost then it does not make up).
+  EXPECT_NEAR(a[a.size() - 4], first.cx + 72.0f, 10.0f);
 }
 
 }  // namespace
