@@ -1,5 +1,5 @@
 #!/bin/sh
-# STY-010 `imitfilm style` end to end on a rendered demo, and its bad-input errors.
+# STY-010..012 `imitfilm style` end to end on rendered demos, and its bad-input errors.
 set -eu
 imitfilm="$1"
 work="$(mktemp -d)"
@@ -21,6 +21,14 @@ for f in "$work/style.json" "$work/est.json"; do
   vx="$(forward_of "$f")"
   [ -n "$vx" ] && awk -v x="$vx" 'BEGIN { exit !(x > 0.5) }' || { echo "$f: initial v.x '$vx' is not forwards"; exit 1; }
 done
+# STY-012 a plain video whose subject starts far away: this fly-through's first box is 3 x 8 px
+# (the subject 79 m off), which the video path takes (tools/imitation/style_extract.hpp,
+# kMinDemoBoxPx) and tracks; it is read as one fly-through.
+"$imitfilm" render --style fly-through --seed 105 --out "$work/far.avi" --luma none > /dev/null
+far_box="$(tr -d ' \n' < "$work/far.json" | grep -o '"box":\[[^]]*\]' | head -1 | sed 's/"box":\[\(.*\)\]/\1/')"
+"$imitfilm" style --video "$work/far.avi" --box "$far_box" --json > "$work/far_style.json" || { echo "the 3 px box was refused"; exit 1; }
+segs="$(grep -c '"duration_s"' "$work/far_style.json")"
+[ "$segs" = 1 ] && grep -q '"style": "fly-through"' "$work/far_style.json" || { echo "the far fly-through was not read as one fly-through:"; cat "$work/far_style.json"; exit 1; }
 # Bad input: each gets exit status 2 or 3 and a message; nothing is written.
 set +e
 "$imitfilm" style --video "$work/missing.avi" --box 1,2,30,40 --out "$work/x.style" 2> "$work/err1"; s1=$?
@@ -28,10 +36,12 @@ set +e
 "$imitfilm" render --style follow --seed 12 --duration 1.5 --out "$work/short.avi" > /dev/null
 "$imitfilm" style --labels "$work/short.json" 2> "$work/err3"; s3=$?
 "$imitfilm" style --labels "$work/demo.json" --demo-motion guessed 2> "$work/err4"; s4=$?
+"$imitfilm" style --video "$work/far.avi" --box 285,209,1,8 2> "$work/err5"; s5=$?
 set -e
 [ "$s1" = 3 ] && grep -q "cannot read the video" "$work/err1"
 [ "$s2" = 2 ] && grep -q "does not lie inside" "$work/err2"
 [ "$s3" = 2 ] && grep -q "at least one snippet" "$work/err3"
 [ "$s4" = 2 ] && grep -q "wants labels or estimated" "$work/err4"
+[ "$s5" = 2 ] && grep -q "under 1.5 px" "$work/err5"
 test ! -e "$work/x.style"
 echo "style_cli: ok"

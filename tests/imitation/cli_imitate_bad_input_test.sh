@@ -66,6 +66,7 @@ expect_fail "demo shorter than a snippet (video)" "at least one snippet" --demo 
 # IMT-035: a box outside the image.
 expect_fail "box outside the image" "does not lie inside the 640x480 image" --demo "$WORK/demo.avi" --box 600,400,100,100
 expect_fail "box negative" "does not lie inside the 640x480 image" --demo "$WORK/demo.avi" --box -5,10,40,80
+expect_fail "box under 1.5 px wide" "under 1.5 px" --demo "$WORK/demo.avi" --box 300,200,1,40
 # IMT-036: a demo video without a box.
 expect_fail "video without box" "--box" --demo "$WORK/demo.avi"
 # IMT-037: an unknown source for the demo camera's initial actions.

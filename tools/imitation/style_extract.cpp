@@ -233,6 +233,11 @@ bool parse_demo_motion(const char* text, DemoMotion& out) {
   return false;
 }
 
+bool demo_box_fits(const double box[4]) {
+  return box[2] >= kMinDemoBoxPx && box[3] >= kMinDemoBoxPx && box[0] >= 0 && box[1] >= 0 && box[0] + box[2] <= 640 &&
+         box[1] + box[3] <= 480;
+}
+
 StyleExtraction extract_style_from_video(const std::string& path, const double box[4], Segmenter segmenter) {
   if (::access(path.c_str(), R_OK) != 0) {
     throw std::runtime_error("cannot read the video '" + path + "': " + std::strerror(errno));
@@ -242,7 +247,9 @@ StyleExtraction extract_style_from_video(const std::string& path, const double b
   const double fps_read = cap.get(cv::CAP_PROP_FPS);
   const double fps = fps_read > 0 ? fps_read : 4.0;
   static film::FrontEnd front;  // ~9 MiB: static storage
-  front.configure(film::FrontEndConfig{});
+  film::FrontEndConfig config{};
+  config.subject.min_box_px = static_cast<float>(kMinDemoBoxPx);
+  front.configure(config);
   std::vector<float> fg, bg;
   int frames = 0;
   cv::Mat bgr, grey;
@@ -262,7 +269,9 @@ StyleExtraction extract_style_from_video(const std::string& path, const double b
       const film::PixelBox b{static_cast<float>(box[0] + box[2] / 2), static_cast<float>(box[1] + box[3] / 2),
                              static_cast<float>(box[2]), static_cast<float>(box[3])};
       if (front.start(view, b) != film::FrontEndStatus::kOk) {
-        throw std::runtime_error("the box does not lie inside the 640x480 image (or is smaller than 6 px)");
+        char why[96];
+        std::snprintf(why, sizeof why, "the box does not lie inside the 640x480 image (or is under %g px)", kMinDemoBoxPx);
+        throw std::runtime_error(why);
       }
       ff.fg = film::make_fg_feature(b.cx, b.cy, b.w, b.h, 640, 480, 0.0, 1.0);  // frame 0 has no motion
     } else if (front.step(view, static_cast<float>(1.0 / fps), nullptr, 0.0, 1.0, ff) != film::FrontEndStatus::kOk) {

@@ -48,6 +48,14 @@ bool parse_demo_motion(const char* text, DemoMotion& out);
 // From the simulator's labels file and exact frames (the features the models were trained on).
 StyleExtraction extract_style_from_labels(const std::string& labels_path, Segmenter segmenter = Segmenter::kChangePoints,
                                           DemoMotion motion = DemoMotion::kLabels);
+// The smallest first box a demo video may be given, in pixels each way. A demo that starts on its
+// subject far away (a fly-by or fly-through from 40 m or more) starts on a box 2 to 5 px wide: with
+// the 6 px the flight's tracker asks of an operator's box, 13 of 50 rendered demos were refused;
+// from 1.5 px all 50 are read, 46 of them right (tools/imitation/README.md, "From a plain video").
+inline constexpr double kMinDemoBoxPx = 1.5;
+// True when the box (x, y, w, h, top-left, pixels) lies in the 640x480 image and is at least
+// kMinDemoBoxPx wide and high.
+bool demo_box_fits(const double box[4]);
 // From a 640x480 video and the subject's first box (x, y, w, h, top-left, pixels): median flow;
 // the camera motion and the subject's orientation are estimated (DemoMotion::kEstimated).
 StyleExtraction extract_style_from_video(const std::string& video_path, const double box[4],

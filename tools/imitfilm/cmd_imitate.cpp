@@ -27,7 +27,7 @@ using cli::fail;
 constexpr cli::OptionSpec kOptions[] = {
     {"style-file", cli::OptionKind::kValue, "a style file made by `imitfilm style --out`"},
     {"demo", cli::OptionKind::kValue, "a demo: the simulator's labels file (NAME.json) or a 640x480 video"},
-    {"box", cli::OptionKind::kValue, "with a demo video: the subject's first box x,y,w,h (top-left, pixels)"},
+    {"box", cli::OptionKind::kValue, "with a demo video: the subject's first box x,y,w,h (top-left, pixels; at least 1.5 px each way)"},
     {"scene-seed", cli::OptionKind::kValue, "seed of the new scene to film (default 1)"},
     {"out", cli::OptionKind::kValue, "folder for the files (created)"},
     {"framing-gain", cli::OptionKind::kValue, "share of the framing error corrected per frame, 0..1 (default 0.5)"},
@@ -72,8 +72,9 @@ int run(int argc, char** argv) {
   if (have_box && cli::parse_double_list(args.value("box"), box, 4) != 4) {
     return fail(cli::kExitUsage, cmd, "--box wants x,y,w,h in pixels, got '%s'", args.value("box"));
   }
-  if (have_box && !(box[2] >= 6 && box[3] >= 6 && box[0] >= 0 && box[1] >= 0 && box[0] + box[2] <= 640 && box[1] + box[3] <= 480)) {
-    return fail(cli::kExitUsage, cmd, "the box %g,%g,%g,%g does not lie inside the 640x480 image", box[0], box[1], box[2], box[3]);
+  if (have_box && !imitation::demo_box_fits(box)) {
+    return fail(cli::kExitUsage, cmd, "the box %g,%g,%g,%g does not lie inside the 640x480 image (or is under %g px)", box[0], box[1],
+                box[2], box[3], imitation::kMinDemoBoxPx);
   }
   imitation::DemoMotion motion = imitation::DemoMotion::kLabels;
   if (args.has("demo-motion") && !imitation::parse_demo_motion(args.value("demo-motion"), motion)) {

@@ -29,7 +29,7 @@ using cli::fail;
 
 constexpr cli::OptionSpec kOptions[] = {
     {"video", cli::OptionKind::kValue, "the demo video (any format OpenCV reads; with --labels it may be omitted)"},
-    {"box", cli::OptionKind::kValue, "the subject's box in the first frame: x,y,w,h (top-left, pixels)"},
+    {"box", cli::OptionKind::kValue, "the subject's box in the first frame: x,y,w,h (top-left, pixels; at least 1.5 px each way)"},
     {"labels", cli::OptionKind::kValue, "the simulator's labels file of the demo (boxes, orientation, exact frames)"},
     {"out", cli::OptionKind::kValue, "write the style file here (FILE.style)"},
     {"paper-rule", cli::OptionKind::kFlag, "segment by the paper's running 0.6 drop rule instead of the best segmentation"},
@@ -62,10 +62,9 @@ int run(int argc, char** argv) {
     return fail(cli::kExitUsage, cmd, "--box wants x,y,w,h in pixels, got '%s'", box_text);
   }
 
-  if (labels == nullptr && !(box[2] >= 6 && box[3] >= 6 && box[0] >= 0 && box[1] >= 0 && box[0] + box[2] <= 640 &&
-                            box[1] + box[3] <= 480)) {
-    return fail(cli::kExitUsage, cmd, "the box %g,%g,%g,%g does not lie inside the 640x480 image (or is under 6 px)", box[0],
-                box[1], box[2], box[3]);
+  if (labels == nullptr && !imitation::demo_box_fits(box)) {
+    return fail(cli::kExitUsage, cmd, "the box %g,%g,%g,%g does not lie inside the 640x480 image (or is under %g px)", box[0],
+                box[1], box[2], box[3], imitation::kMinDemoBoxPx);
   }
   imitation::DemoMotion motion = imitation::DemoMotion::kLabels;
   if (args.has("demo-motion") && !imitation::parse_demo_motion(args.value("demo-motion"), motion)) {
