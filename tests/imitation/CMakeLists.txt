@@ -54,6 +54,10 @@ if(IMITFILM_HOST_TOOLS AND NOT CMAKE_CROSSCOMPILING AND TARGET imitfilm_imitatio
     add_test(NAME imitation_cli_bad_input
              COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_imitate_bad_input_test.sh $<TARGET_FILE:imitfilm>
                      ${CMAKE_CURRENT_BINARY_DIR}/cli_work)
+    # IMT-080..IMT-081: `imitfilm closed-loop --demo-input video` (one short flight from a video).
+    add_test(NAME imitation_cli_closed_loop_video
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_closed_loop_video_test.sh $<TARGET_FILE:imitfilm>
+                     ${CMAKE_CURRENT_BINARY_DIR}/closed_loop_video_work)
     # IMT-060..IMT-062: `imitfilm replay --action-override` (a scratch-baseline flight's log: the
     # baseline is trained, so only in builds with the trainer; the ASan build has none).
     if(TARGET imitfilm_trainer)

@@ -1,4 +1,4 @@
-// imitfilm closed-loop [--scenes N] [--styles LIST] [--mixed N] [--seed-offset K] [--out DIR] [--no-baseline] [--demo-motion labels|estimated] [--json]
+// imitfilm closed-loop [--scenes N] [--styles LIST] [--mixed N] [--seed-offset K] [--out DIR] [--no-baseline] [--demo-motion labels|estimated] [--demo-input labels|video] [--json]
 //
 // The closed-loop evaluation of issue 8, reported like the paper's Tables 4 and 5: for each style,
 // N demos (new seeds) each imitated in a new scene; the fraction of flights whose captured footage
@@ -8,7 +8,9 @@
 // the captured style of each true segment, beside the scratch baseline of Table 5 (Huang et al.
 // 2019: the same demo, the same scene, flown with action networks trained from scratch on each demo
 // segment alone; models/trainer/scratch.hpp). The baseline needs the trainer (libtorch); a build without it reports
-// the baseline as unavailable.
+// the baseline as unavailable. With --demo-input video each demo is read as a plain video would be:
+// rendered to MJPG and read from its frames and the subject's first box alone (the tracker, and the
+// camera motion and orientation estimated), as `imitfilm imitate --demo VIDEO --box B` reads one.
 
 #include <sys/stat.h>
 
@@ -27,6 +29,7 @@
 #include "models/features/extract.hpp"
 #include "sim/dataset/clip.hpp"
 #include "sim/dataset/clip_writer.hpp"
+#include "sim/groundtruth/labels_io.hpp"
 #include "tools/common/command.hpp"
 #include "tools/imitation/demo_camera_motion.hpp"
 #include "tools/imitation/demo_subject_orientation.hpp"
@@ -55,6 +58,8 @@ constexpr cli::OptionSpec kOptions[] = {
     {"baseline-steps", cli::OptionKind::kValue, "the scratch baseline's training steps per segment (default 300)"},
     {"demo-motion", cli::OptionKind::kValue,
      "the demo camera's motion (each segment's initial action) and the subject's orientation from the demo's labels (default) or estimated from its video as for a plain video: labels|estimated"},
+    {"demo-input", cli::OptionKind::kValue,
+     "what each demo is read from: its labels and exact frames (default: the boxes the models were trained on), or its rendered MJPG video and first box as a plain video (the subject tracked, camera motion and orientation estimated): labels|video"},
 };
 constexpr std::size_t kNumOptions = sizeof kOptions / sizeof kOptions[0];
 
@@ -189,8 +194,22 @@ void fly_baseline(const imitation::DemoInput& demo, const std::string& dir, cons
 #endif
 }
 
+// Reads the demo as a plain video: its MJPG frames and the subject's box in its first frame, from
+// the labels (what an operator would draw).
+imitation::DemoInput load_demo_video(const std::string& dir) {
+  const sim::ClipLabels labels = sim::read_labels(dir + "/demo.json");
+  if (labels.frames.empty() || !labels.frames[0].visible) {
+    throw std::runtime_error("the demo's first frame does not show the subject: no first box to read the video from");
+  }
+  const sim::FrameTruth& f = labels.frames[0];
+  const double box[4] = {f.box_x, f.box_y, f.box_w, f.box_h};
+  if (!imitation::demo_box_fits(box)) throw std::runtime_error("the demo's first box is too small to track from");
+  return imitation::load_demo(dir + "/demo.avi", box, imitation::DemoMotion::kEstimated);
+}
+
 FlightRow fly_one(const std::optional<sim::Style>& style, std::uint64_t demo_seed, std::uint64_t scene_seed, double duration,
-                  const std::string& dir, double framing_gain, int baseline_steps, imitation::DemoMotion motion) {
+                  const std::string& dir, double framing_gain, int baseline_steps, imitation::DemoMotion motion,
+                  bool from_video) {
   FlightRow row;
   row.demo_style = style ? sim::to_string(*style) : "mixed";
   row.demo_seed = demo_seed;
@@ -204,8 +223,8 @@ FlightRow fly_one(const std::optional<sim::Style>& style, std::uint64_t demo_see
     spec.duration_s = duration;
     sim::Clip clip(spec);
     sim::ClipWriteOptions wopt;
-    wopt.luma = sim::LumaFormat::kY8;
-    wopt.write_video = false;
+    wopt.luma = sim::LumaFormat::kY8;  // the exact frames: the scratch baseline's training features
+    wopt.write_video = from_video;
     sim::write_clip(clip, dir + "/demo.avi", wopt);
     std::vector<int> true_styles;
     const auto& segs = clip.trajectory().segments();
@@ -215,7 +234,7 @@ FlightRow fly_one(const std::optional<sim::Style>& style, std::uint64_t demo_see
       if (i > 0) row.true_cuts_s.push_back(segs[i].start_s);
     }
     row.true_styles = true_styles;
-    imitation::DemoInput demo = imitation::load_demo(dir + "/demo.json", nullptr, motion);
+    imitation::DemoInput demo = from_video ? load_demo_video(dir) : imitation::load_demo(dir + "/demo.json", nullptr, motion);
     demo.description = row.demo_style + " demo, seed " + std::to_string(demo_seed);
     row.found_cuts_s = demo.style.cut_t_s;
     row.demo_classified = demo.style.file.n_segments == true_styles.size();
@@ -253,7 +272,7 @@ int run(int argc, char** argv) {
   cli::Args args;
   if (!args.parse(argc, argv, 1, kOptions, kNumOptions)) return fail(cli::kExitUsage, cmd, "%s", args.error());
   if (args.help()) {
-    cli::print_help(cmd, "[--scenes N] [--styles LIST] [--mixed N] [--seed-offset K] [--out DIR] [--no-baseline] [--baseline-single] [--demo-motion labels|estimated] [--json]",
+    cli::print_help(cmd, "[--scenes N] [--styles LIST] [--mixed N] [--seed-offset K] [--out DIR] [--no-baseline] [--baseline-single] [--demo-motion labels|estimated] [--demo-input labels|video] [--json]",
                     "Closed-loop evaluation (paper Tables 4 and 5): per style, N demos imitated in new scenes,\n"
                     "judged by the style network and by the simulator's geometric style tests; then mixed demos,\n"
                     "each also flown by the scratch baseline (Huang et al. 2019: action networks trained from\n"
@@ -296,6 +315,15 @@ int run(int argc, char** argv) {
   if (args.has("demo-motion") && !imitation::parse_demo_motion(args.value("demo-motion"), motion)) {
     return fail(cli::kExitUsage, cmd, "--demo-motion wants labels or estimated, got '%s'", args.value("demo-motion"));
   }
+  const std::string demo_input = args.value_or("demo-input", "labels");
+  if (demo_input != "labels" && demo_input != "video") {
+    return fail(cli::kExitUsage, cmd, "--demo-input wants labels or video, got '%s'", demo_input.c_str());
+  }
+  const bool from_video = demo_input == "video";
+  if (from_video && motion == imitation::DemoMotion::kLabels && args.has("demo-motion")) {
+    return fail(cli::kExitUsage, cmd, "--demo-input video estimates the demo's motion: --demo-motion labels does not apply");
+  }
+  if (from_video) motion = imitation::DemoMotion::kEstimated;  // all a video has (also the baseline's)
   std::vector<sim::Style> styles;
   const std::string list = args.value_or("styles", "fly-by,fly-through,follow,orbiting,super-dolly");
   for (std::size_t p = 0; p <= list.size();) {
@@ -317,7 +345,7 @@ int run(int argc, char** argv) {
     for (long long k = 0; k < scenes; ++k) {
       const std::uint64_t demo_seed = off + 100 + static_cast<std::uint64_t>(k), scene_seed = off + 1000 + static_cast<std::uint64_t>(k);
       const std::string dir = out + "/" + sim::to_string(st) + "_" + std::to_string(k);
-      rows.push_back(fly_one(st, demo_seed, scene_seed, duration, dir, gain, single_steps, motion));
+      rows.push_back(fly_one(st, demo_seed, scene_seed, duration, dir, gain, single_steps, motion, from_video));
       const FlightRow& r = rows.back();
       if (!args.json()) {
         std::fprintf(stderr, "  %-12s demo %3llu scene %4llu: %s, geometric %s%s%s (%.1f s)\n", r.demo_style.c_str(),
@@ -333,7 +361,8 @@ int run(int argc, char** argv) {
   }
   for (long long k = 0; k < mixed; ++k) {
     const std::uint64_t demo_seed = off + 500 + static_cast<std::uint64_t>(k), scene_seed = off + 2000 + static_cast<std::uint64_t>(k);
-    rows.push_back(fly_one(std::nullopt, demo_seed, scene_seed, 36.0, out + "/mixed_" + std::to_string(k), gain, mixed_steps, motion));
+    rows.push_back(fly_one(std::nullopt, demo_seed, scene_seed, 36.0, out + "/mixed_" + std::to_string(k), gain, mixed_steps, motion,
+                           from_video));
     const FlightRow& r = rows.back();
     if (!args.json()) {
       std::fprintf(stderr, "  mixed        demo %3llu scene %4llu: %zu segments%s%s (%.1f s)\n",
@@ -423,9 +452,11 @@ int run(int argc, char** argv) {
   const std::string md_path = out + "/closed_loop.md";
   if (std::FILE* md = std::fopen(md_path.c_str(), "w")) {
     std::fprintf(md, "# Closed-loop imitation (imitfilm closed-loop)\n\n%lld demos per style, each imitated in a new scene; %.0f s wall.\n"
-                 "The demo camera's motion (each segment's initial action) and the subject's orientation: %s.\n\n",
+                 "The demo camera's motion (each segment's initial action) and the subject's orientation: %s.\n"
+                 "The demo read from: %s.\n\n",
                  scenes, wall,
-                 motion == imitation::DemoMotion::kLabels ? "the labels' truth" : "estimated from the demo video");
+                 motion == imitation::DemoMotion::kLabels ? "the labels' truth" : "estimated from the demo video",
+                 from_video ? "its MJPG video and the subject's first box (tracked)" : "its labels' boxes and exact frames");
     std::fprintf(md, "| style | flights | demo classified | footage classified as the demo's style | geometric judge passes | live self-check agreement |\n|---|---|---|---|---|---|\n");
     for (const sim::Style st : styles) {
       const Agg& a = agg[static_cast<std::size_t>(st)];
@@ -487,6 +518,7 @@ int run(int argc, char** argv) {
     w.begin_object();
     w.field("scenes_per_style", scenes);
     w.field("demo_motion", imitation::to_string(motion));
+    w.field("demo_input", demo_input.c_str());
     w.key("styles").begin_array();
     for (const sim::Style st : styles) {
       const Agg& a = agg[static_cast<std::size_t>(st)];

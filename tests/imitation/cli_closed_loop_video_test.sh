@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# IMT-080: `imitfilm closed-loop --demo-input video` reads each demo as a plain video (its MJPG
+# frames and the subject's first box; the subject tracked, the camera motion and orientation
+# estimated) and flies it: the report says so, the demo video is there, the flight ran and replayed.
+# IMT-081: a bad --demo-input, and --demo-motion labels beside a video: exit 2 and a message.
+# Run by ctest as: cli_closed_loop_video_test.sh <imitfilm binary> <work folder>
+set -u
+IMITFILM="$1"
+WORK="$2"
+rm -rf "$WORK"
+mkdir -p "$WORK"
+fail() { echo "FAIL: $*"; exit 1; }
+
+"$IMITFILM" closed-loop --scenes 1 --styles follow --duration 8 --mixed 0 --no-baseline --demo-input video \
+  --out "$WORK/cl" --json > "$WORK/cl.json" 2> "$WORK/cl.err" || fail "closed-loop exited $?: $(tail -3 "$WORK/cl.err")"
+flat="$(tr -d ' \n' < "$WORK/cl.json")"
+grep -q '"demo_input":"video"' <<<"$flat" || fail "the report does not say the demo was read from its video"
+grep -q '"demo_motion":"estimated"' <<<"$flat" || fail "a video demo's motion must be estimated"
+grep -q '"error":""' <<<"$flat" || fail "the flight did not run: $(grep -o '"error":"[^"]*"' <<<"$flat")"
+ls "$WORK"/cl/*/demo.avi > /dev/null 2>&1 || fail "no demo video was written"
+grep -q 'read from: its MJPG video' "$WORK/cl/closed_loop.md" || fail "closed_loop.md does not say what the demo was read from"
+
+err="$("$IMITFILM" closed-loop --demo-input frames --out "$WORK/bad1" 2>&1 >/dev/null)"; rc=$?
+[ "$rc" = 2 ] && grep -qF "wants labels or video" <<<"$err" || fail "bad --demo-input: exit $rc, '$err'"
+err="$("$IMITFILM" closed-loop --demo-input video --demo-motion labels --out "$WORK/bad2" 2>&1 >/dev/null)"; rc=$?
+[ "$rc" = 2 ] && grep -qF "does not apply" <<<"$err" || fail "--demo-motion labels with a video: exit $rc, '$err'"
+[ ! -e "$WORK/bad1" ] && [ ! -e "$WORK/bad2" ] || fail "a refused run wrote its folder"
+echo "cli_closed_loop_video: ok"
