@@ -49,7 +49,7 @@ bool parse_demo_motion(const char* text, DemoMotion& out);
 StyleExtraction extract_style_from_labels(const std::string& labels_path, Segmenter segmenter = Segmenter::kChangePoints,
                                           DemoMotion motion = DemoMotion::kLabels);
 // The smallest first box a demo video may be given, in pixels each way. A demo that starts on its
-// subject far away (a fly-by or fly-through from 40 m or more) starts on a box 2 to 5 px wide: with
+// subject far away (a fly-by or fly-through from 26 to 105 m) starts on a box 1.7 to 5.2 px wide: with
 // the 6 px the flight's tracker asks of an operator's box, 13 of 50 rendered demos were refused;
 // from 1.5 px all 50 are read, 46 of them right (tools/imitation/README.md, "From a plain video").
 inline constexpr double kMinDemoBoxPx = 1.5;
