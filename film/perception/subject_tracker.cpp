@@ -136,14 +136,13 @@ TrackerState SubjectTracker::step(const klt::Pyramid& prev, const klt::Pyramid& 
       const float ex = p1_[k].x - p0_[k].x - bx, ey = p1_[k].y - p0_[k].y - by;
       return ex * ex + ey * ey <= tol * tol;
     };
-    int32_t kept = 0;
-    for (int32_t q = 0; q < r; ++q) kept += moved_with_background(keep_[q]) ? 0 : 1;
-    if (kept >= cfg_.min_points) {
-      int32_t w = 0;
-      for (int32_t q = 0; q < r; ++q) {
-        if (!moved_with_background(keep_[q])) keep_[w++] = keep_[q];
-      }
-      r = w;
+    int32_t own = 0;  // the points that moved otherwise, in keep_'s order
+    for (int32_t q = 0; q < r; ++q) {
+      if (!moved_with_background(keep_[q])) own_[own++] = keep_[q];
+    }
+    if (own >= cfg_.min_points) {
+      std::copy(own_.begin(), own_.begin() + own, keep_.begin());
+      r = own;
     }
   }
   reliable_ = r;

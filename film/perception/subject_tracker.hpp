@@ -83,6 +83,7 @@ class SubjectTracker {
   std::array<klt::PointStatus, kMaxTracked> s1_{}, sb_{};
   std::array<float, kMaxTracked> fb_{}, dx_{}, dy_{};
   std::array<int32_t, kMaxPoints> keep_{};
+  std::array<int32_t, kMaxPoints> own_{};  // keep_ less the points that moved with the background
   std::array<float, kMaxPoints * (kMaxPoints - 1) / 2> ratios_{};
 };
 
