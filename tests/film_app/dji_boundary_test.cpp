@@ -144,9 +144,7 @@ TEST(DjiBoundary, FAPP012_GimbalSpeedRoundsToTenthsOfADegreeAndSaturates) {
 
 // A NaN rate (the supervisor never lets one out, but this is the last function before the wire)
 // must not reach the int16 conversion: converting NaN to an integer is undefined behaviour. The
-// pinned answer is "no motion". (to_dji_gimbal_speed of this writing converts NaN unguarded; x86-64
-// and aarch64 happen to give 0 today, so this test documents the rule rather than catching the UB;
-// see the report.)
+// pinned answer is "no motion" (link_tasks.cpp's ddeg maps NaN to 0 before the conversion).
 TEST(DjiBoundary, FAPP012_NanGimbalRateCommandsNoMotion) {
   EXPECT_EQ(to_dji_gimbal_speed(std::numeric_limits<double>::quiet_NaN()).pitch_ddeg_s, 0);
 }

@@ -294,8 +294,8 @@ TEST_F(FilmConfigCodec, FAPP003_FirstBoxOutsideTheImageIsRefused) {
   EXPECT_EQ(validate(c), FilmConfigStatus::kOk);
 }
 
-// A box of infinite or larger-than-image size is no box in the image either. (Fails against the
-// film_config.cpp of this writing: validate() bounds w and h only from below; see the report.)
+// A box of infinite or larger-than-image size is no box in the image either (validate() once
+// bounded w and h only from below).
 TEST_F(FilmConfigCodec, FAPP003_FirstBoxOfNonFiniteOrLargerThanImageSizeIsRefused) {
   auto bw = [](FilmConfig& c, double v) { c.first_box.w = static_cast<float>(v); };
   auto bh = [](FilmConfig& c, double v) { c.first_box.h = static_cast<float>(v); };

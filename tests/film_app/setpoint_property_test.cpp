@@ -99,9 +99,9 @@ TEST(SetpointProperty, FAPP020_SanitizedActionIsFiniteAndBounded) {
   EXPECT_EQ(a.s, 1.0);
 }
 
-// "A v longer than 1 is normalised" (shot_planner.hpp). Fails against the shot_planner.cpp of this
-// writing for components beyond 1e6: they are clamped to 1e6 before the division by the unclamped
-// norm, so the direction comes out far shorter than 1 (see the report).
+// "A v longer than 1 is normalised" (shot_planner.hpp), also for components far beyond 1e6: an
+// earlier sanitize_action clamped each component to 1e6 before dividing by the unclamped norm, so
+// such a direction came out far shorter than 1.
 TEST(SetpointProperty, FAPP020_LongDirectionIsNormalisedToUnitLength) {
   for (float big : {2.0f, 1e3f, 1e7f, 1e20f}) {
     const float raw[7] = {0, 0, 0, big, -big, 0, 0.5f};
