@@ -1,7 +1,5 @@
 #include "tools/imitation/imitation_job.hpp"
 
-#include <unistd.h>
-
 #include <cerrno>
 #include <chrono>
 #include <cstdio>
@@ -9,8 +7,7 @@
 #include <fstream>
 #include <stdexcept>
 
-#include <opencv2/imgproc.hpp>
-#include <opencv2/videoio.hpp>
+#include <opencv2/core.hpp>
 
 #include "rt/log_reader.hpp"
 #include "sim/groundtruth/labels_io.hpp"
@@ -46,22 +43,9 @@ DemoInput load_demo(const std::string& path, const double* box, DemoMotion motio
     return d;
   }
   if (box == nullptr) throw std::runtime_error("a demo video needs the subject's first box: --box x,y,w,h");
-  // Checked before OpenCV sees it: its backends print their own warnings for a missing file first.
-  if (::access(path.c_str(), R_OK) != 0) {
-    throw std::runtime_error("cannot read the video '" + path + "': " + std::strerror(errno));
-  }
-  cv::VideoCapture cap(path);
-  if (!cap.isOpened()) throw std::runtime_error("cannot read the video '" + path + "' (missing, or a format OpenCV cannot decode)");
-  cv::Mat bgr, grey;
-  for (int i = 0; i < 100000 && cap.read(bgr); ++i) {
-    if (bgr.channels() == 3) {
-      cv::cvtColor(bgr, grey, cv::COLOR_BGR2GRAY);
-    } else {
-      grey = bgr.clone();
-    }
-    d.frames.push_back(grey.clone());
-  }
-  d.style = extract_style_from_video(path, box);
+  DemoVideo video = read_demo_video(path);  // its frames at 4 fps, 640x480 (demo_video.hpp)
+  d.style = extract_style_from_video(video, box);
+  d.frames = std::move(video.frames);
   return d;
 }
 

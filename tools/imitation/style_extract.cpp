@@ -1,7 +1,5 @@
 #include "tools/imitation/style_extract.hpp"
 
-#include <unistd.h>
-
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
@@ -9,8 +7,6 @@
 #include <cstring>
 #include <stdexcept>
 
-#include <opencv2/imgproc.hpp>
-#include <opencv2/videoio.hpp>
 
 #include "film/perception/front_end.hpp"
 #include "film/style/segmenter.hpp"
@@ -239,33 +235,23 @@ bool demo_box_fits(const double box[4]) {
 }
 
 StyleExtraction extract_style_from_video(const std::string& path, const double box[4], Segmenter segmenter) {
-  if (::access(path.c_str(), R_OK) != 0) {
-    throw std::runtime_error("cannot read the video '" + path + "': " + std::strerror(errno));
-  }
-  cv::VideoCapture cap(path);
-  if (!cap.isOpened()) throw std::runtime_error("cannot read the video '" + path + "' (missing, or a format OpenCV cannot decode)");
-  const double fps_read = cap.get(cv::CAP_PROP_FPS);
-  const double fps = fps_read > 0 ? fps_read : 4.0;
+  return extract_style_from_video(read_demo_video(path), box, segmenter);
+}
+
+StyleExtraction extract_style_from_video(const DemoVideo& video, const double source_box[4], Segmenter segmenter) {
+  double box[4];
+  demo_box_in_model_picture(video, source_box, box);  // throws with the reason
   static film::FrontEnd front;  // ~9 MiB: static storage
   film::FrontEndConfig config{};
   config.subject.min_box_px = static_cast<float>(kMinDemoBoxPx);
   front.configure(config);
+  const double fps = kModelFps;
   std::vector<float> fg, bg;
   int frames = 0;
-  cv::Mat bgr, grey;
-  for (int i = 0; i < 100000 && cap.read(bgr); ++i) {
-    if (bgr.channels() == 3) {
-      cv::cvtColor(bgr, grey, cv::COLOR_BGR2GRAY);
-    } else {
-      grey = bgr;
-    }
-    if (grey.cols != 640 || grey.rows != 480) {
-      throw std::runtime_error("the video is " + std::to_string(grey.cols) + "x" + std::to_string(grey.rows) +
-                               "; the models take 640x480 frames: resize it first");
-    }
+  for (const cv::Mat& grey : video.frames) {
     const klt::ImageView view{grey.data, grey.cols, grey.rows, static_cast<int32_t>(grey.step[0])};
     film::FrameFeatures ff;
-    if (i == 0) {
+    if (frames == 0) {
       const film::PixelBox b{static_cast<float>(box[0] + box[2] / 2), static_cast<float>(box[1] + box[3] / 2),
                              static_cast<float>(box[2]), static_cast<float>(box[3])};
       if (front.start(view, b) != film::FrontEndStatus::kOk) {
@@ -275,19 +261,23 @@ StyleExtraction extract_style_from_video(const std::string& path, const double b
       }
       ff.fg = film::make_fg_feature(b.cx, b.cy, b.w, b.h, 640, 480, 0.0, 1.0);  // frame 0 has no motion
     } else if (front.step(view, static_cast<float>(1.0 / fps), nullptr, 0.0, 1.0, ff) != film::FrontEndStatus::kOk) {
-      throw std::runtime_error("frame " + std::to_string(i) + " could not be processed");
+      throw std::runtime_error("frame " + std::to_string(frames) + " could not be processed");
     }
     fg.insert(fg.end(), ff.fg.begin(), ff.fg.end());
     bg.insert(bg.end(), ff.bg.begin(), ff.bg.end());
     ++frames;
   }
-  if (frames == 0) throw std::runtime_error("the video '" + path + "' has no frames OpenCV can decode");
   // A video carries no camera motion and no orientation: each segment's initial action is estimated
   // from its motion field (demo_camera_motion.hpp), the orientation from the subject's travel with
   // that motion (demo_subject_orientation.hpp).
   const DemoCameraMotion m = estimate_demo_camera_motion(fg, bg, frames);
   apply_estimated_orientation(fg, m, frames, fps);
-  return classify_features(fg, bg, frames, fps, true, &m.action, segmenter);
+  StyleExtraction r = classify_features(fg, bg, frames, fps, true, &m.action, segmenter);
+  r.source_fps = video.source_fps;
+  r.source_width = video.source_width;
+  r.source_height = video.source_height;
+  r.source_frames = video.source_frames;
+  return r;
 }
 
 void write_style_file(const film::StyleFile& f, const std::string& path) {

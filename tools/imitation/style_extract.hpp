@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "film/style/style_file.hpp"
+#include "tools/imitation/demo_video.hpp"
 
 namespace imitfilm::imitation {
 
@@ -21,6 +22,10 @@ struct StyleExtraction {
   std::vector<std::array<float, 5>> curve;       // probabilities per snippet (from its segment's start)
   std::vector<double> cut_t_s;                   // where the segmentation cut (to the frame)
   film::StyleFile file{};                        // the segments, with their style features
+  // A video's own frame rate, size and frame count (0 when read from labels); its frames were
+  // taken at 4 fps and scaled to 640x480 (demo_video.hpp).
+  double source_fps = 0.0;
+  int source_width = 0, source_height = 0, source_frames = 0;
 };
 
 // From per-frame features (frames x 6 and frames x 128, frame-major). `segment` false: one segment
@@ -56,9 +61,13 @@ inline constexpr double kMinDemoBoxPx = 1.5;
 // True when the box (x, y, w, h, top-left, pixels) lies in the 640x480 image and is at least
 // kMinDemoBoxPx wide and high.
 bool demo_box_fits(const double box[4]);
-// From a 640x480 video and the subject's first box (x, y, w, h, top-left, pixels): median flow;
-// the camera motion and the subject's orientation are estimated (DemoMotion::kEstimated).
+// From a video (any size, at least 4 fps: demo_video.hpp) and the subject's first box in its own
+// pixels (x, y, w, h, top-left): median flow; the camera motion and the subject's orientation are
+// estimated (DemoMotion::kEstimated).
 StyleExtraction extract_style_from_video(const std::string& video_path, const double box[4],
+                                         Segmenter segmenter = Segmenter::kChangePoints);
+// The same from a video already read (read_demo_video), the box in the video's own pixels.
+StyleExtraction extract_style_from_video(const DemoVideo& video, const double box[4],
                                          Segmenter segmenter = Segmenter::kChangePoints);
 
 // Writes the style file atomically (FILE.partial, then rename). Throws on failure.

@@ -26,8 +26,10 @@ using cli::fail;
 
 constexpr cli::OptionSpec kOptions[] = {
     {"style-file", cli::OptionKind::kValue, "a style file made by `imitfilm style --out`"},
-    {"demo", cli::OptionKind::kValue, "a demo: the simulator's labels file (NAME.json) or a 640x480 video"},
-    {"box", cli::OptionKind::kValue, "with a demo video: the subject's first box x,y,w,h (top-left, pixels; at least 1.5 px each way)"},
+    {"demo", cli::OptionKind::kValue,
+     "a demo: the simulator's labels file (NAME.json) or a video of at least 4 fps (taken at 4 fps, its centre 4:3 part scaled to 640x480)"},
+    {"box", cli::OptionKind::kValue,
+     "with a demo video: the subject's first box x,y,w,h (top-left, in the video's pixels; at least 1.5 px each way once scaled to 640x480)"},
     {"scene-seed", cli::OptionKind::kValue, "seed of the new scene to film (default 1)"},
     {"out", cli::OptionKind::kValue, "folder for the files (created)"},
     {"framing-gain", cli::OptionKind::kValue, "share of the framing error corrected per frame, 0..1 (default 0.5)"},
@@ -71,10 +73,6 @@ int run(int argc, char** argv) {
   const bool have_box = args.has("box");
   if (have_box && cli::parse_double_list(args.value("box"), box, 4) != 4) {
     return fail(cli::kExitUsage, cmd, "--box wants x,y,w,h in pixels, got '%s'", args.value("box"));
-  }
-  if (have_box && !imitation::demo_box_fits(box)) {
-    return fail(cli::kExitUsage, cmd, "the box %g,%g,%g,%g does not lie inside the 640x480 image (or is under %g px)", box[0], box[1],
-                box[2], box[3], imitation::kMinDemoBoxPx);
   }
   imitation::DemoMotion motion = imitation::DemoMotion::kLabels;
   if (args.has("demo-motion") && !imitation::parse_demo_motion(args.value("demo-motion"), motion)) {

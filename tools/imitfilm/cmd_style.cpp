@@ -28,8 +28,10 @@ using namespace imitfilm;
 using cli::fail;
 
 constexpr cli::OptionSpec kOptions[] = {
-    {"video", cli::OptionKind::kValue, "the demo video (any format OpenCV reads; with --labels it may be omitted)"},
-    {"box", cli::OptionKind::kValue, "the subject's box in the first frame: x,y,w,h (top-left, pixels; at least 1.5 px each way)"},
+    {"video", cli::OptionKind::kValue,
+     "the demo video (any format OpenCV reads, at least 4 fps; taken at 4 fps, its centre 4:3 part scaled to 640x480; with --labels it may be omitted)"},
+    {"box", cli::OptionKind::kValue,
+     "the subject's box in the first frame: x,y,w,h (top-left, in the video's pixels; at least 1.5 px each way once scaled to 640x480)"},
     {"labels", cli::OptionKind::kValue, "the simulator's labels file of the demo (boxes, orientation, exact frames)"},
     {"out", cli::OptionKind::kValue, "write the style file here (FILE.style)"},
     {"paper-rule", cli::OptionKind::kFlag, "segment by the paper's running 0.6 drop rule instead of the best segmentation"},
@@ -62,10 +64,6 @@ int run(int argc, char** argv) {
     return fail(cli::kExitUsage, cmd, "--box wants x,y,w,h in pixels, got '%s'", box_text);
   }
 
-  if (labels == nullptr && !imitation::demo_box_fits(box)) {
-    return fail(cli::kExitUsage, cmd, "the box %g,%g,%g,%g does not lie inside the 640x480 image (or is under %g px)", box[0],
-                box[1], box[2], box[3], imitation::kMinDemoBoxPx);
-  }
   imitation::DemoMotion motion = imitation::DemoMotion::kLabels;
   if (args.has("demo-motion") && !imitation::parse_demo_motion(args.value("demo-motion"), motion)) {
     return fail(cli::kExitUsage, cmd, "--demo-motion wants labels or estimated, got '%s'", args.value("demo-motion"));
@@ -127,6 +125,14 @@ int run(int argc, char** argv) {
     }
     w.end_array();
     w.field("demo_motion", imitation::to_string(motion));
+    if (ex.source_width > 0) {  // what was read from the video, before it was taken to 4 fps and 640x480
+      w.key("video").begin_object();
+      w.field("fps", ex.source_fps);
+      w.field("width", ex.source_width);
+      w.field("height", ex.source_height);
+      w.field("frames", ex.source_frames);
+      w.end_object();
+    }
     if (out_path != nullptr) w.field("style_file", out_path);
     w.end_object();
     w.finish();
