@@ -56,6 +56,27 @@ bool SubjectTracker::set_box(const PixelBox& b, int32_t width, int32_t height) {
 TrackerState SubjectTracker::step(const klt::Pyramid& prev, const klt::Pyramid& next, const klt::KltParams& params) {
   work_ = 0;
   if (state_ != TrackerState::kTracking) return state_;
+  if (!cfg_.box_sized_windows || std::min(box_.w, box_.h) >= static_cast<float>(params.win)) {
+    return track_once(prev, next, params, false);
+  }
+  // A pass with windows the size of the box; where it loses the subject, the box and the last move
+  // are put back and the step is tracked again with the full window.
+  const PixelBox box = box_, last_start = last_start_;
+  const bool has_last_start = has_last_start_;
+  if (track_once(prev, next, params, true) == TrackerState::kTracking) return state_;
+  const std::uint32_t first_pass = work_;
+  box_ = box;
+  last_start_ = last_start;
+  has_last_start_ = has_last_start;
+  state_ = TrackerState::kTracking;
+  track_once(prev, next, params, false);
+  work_ += first_pass;
+  return state_;
+}
+
+TrackerState SubjectTracker::track_once(const klt::Pyramid& prev, const klt::Pyramid& next, const klt::KltParams& params,
+                                        bool box_sized) {
+  work_ = 0;
   // Seed the grid inside the (margin-shrunk) box.
   const int32_t g = cfg_.grid;
   const float x0 = box_.cx - box_.w * (0.5f - cfg_.margin);
@@ -94,6 +115,10 @@ TrackerState SubjectTracker::step(const klt::Pyramid& prev, const klt::Pyramid& 
   klt::KltParams p = params;
   p.check_in_image = true;
   if (last_move <= cfg_.fine_max_motion_px) p.levels = std::min(cfg_.fine_levels, params.levels);
+  if (box_sized) {
+    const int32_t side = static_cast<int32_t>(std::min(box_.w, box_.h));  // the caller checked it is under params.win
+    p.win = std::clamp(side | 1, kMinBoxWindow, params.win);
+  }
   if (klt::track(prev, next, p0_.data(), n + ring, p, p1_.data(), s1_.data(), nullptr) != klt::Status::kOk ||
       klt::track(next, prev, p1_.data(), n + ring, p, pb_.data(), sb_.data(), nullptr) != klt::Status::kOk) {
     state_ = TrackerState::kLost;

@@ -13,8 +13,11 @@
 //   fit_background); points in the box that moved with it are dropped before the medians, as long
 //   as enough others remain (a subject moving with the background keeps every point, as before);
 // - while the box's last move was small, only the pyramid's base level is tracked.
+// - (box_sized_windows) a box smaller than the KLT window is tracked with windows of its own size.
 // Measured on 50 rendered demos (tools/imitation/README.md, "From a plain video: far subjects and the tracker"):
-// frames with the box on the subject 2154 -> 3045 of 3545, follow shots 209 -> 653 of 800.
+// frames with the box on the subject 2154 -> 3045 of 3545, follow shots 209 -> 653 of 800; with
+// box-sized windows (session 17, "Windows the size of the box"), 2939 -> 3134 of 3545 by that
+// section's own count.
 
 #include <array>
 #include <cstdint>
@@ -41,6 +44,12 @@ struct SubjectTrackerConfig {
   float background_tol = 0.25f;   // "moved with it": within this fraction of its motion, and at least 1 px
   int32_t fine_levels = 0;          // pyramid levels above the base used while the box's last move
   float fine_max_motion_px = 6.0f;  // was at most this many pixels; after a larger one, all of them
+  // While the box is smaller than the KLT window, its points are tracked with windows the size of
+  // its smaller side (odd, at least kMinBoxWindow), which then hold more of the subject than of the
+  // ground around it; a step that loses the subject so is tracked again with the full window (so
+  // its work can double). Off in flight, where the detector's box replaces the track and the work
+  // bound counts one pass; on in the video path (tools/imitation/style_extract.cpp).
+  bool box_sized_windows = false;
 };
 
 class SubjectTracker {
@@ -49,6 +58,7 @@ class SubjectTracker {
   static constexpr int32_t kMaxPoints = kMaxGrid * kMaxGrid;
   static constexpr int32_t kRingPoints = 16;  // 8 left of the box, 8 right of it
   static constexpr int32_t kMaxTracked = kMaxPoints + kRingPoints;
+  static constexpr int32_t kMinBoxWindow = 5;
 
   bool configure(const SubjectTrackerConfig& c);  // also forgets the track (reset)
   // Forgets the track: no box, and no last move (the one piece of history a step uses). An
@@ -75,6 +85,8 @@ class SubjectTracker {
     float x[3] = {0, 0, 0}, y[3] = {0, 0, 0};
   };
   bool fit_background(int32_t n, BackgroundFit& fit);
+  // One pass of step(): with windows the size of the box (box_sized_windows) or the given ones.
+  TrackerState track_once(const klt::Pyramid& prev, const klt::Pyramid& next, const klt::KltParams& params, bool box_sized);
   int32_t reliable_ = 0;
   PixelBox last_start_{};  // the box the last step started from
   bool has_last_start_ = false;

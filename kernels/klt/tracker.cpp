@@ -129,8 +129,10 @@ Status track(const Pyramid& prev, const Pyramid& next, const Point2f* prev_pts, 
   if (prev.width() != next.width() || prev.height() != next.height()) {
     return Status::kSizeMismatch;
   }
-  if (params.win != prev.win() || params.win != next.win()) {
-    return Status::kBadParameter;  // the level count and borders were decided for another window
+  // The pyramids' levels and borders were decided for their window: a smaller one fits in them (as
+  // OpenCV's calcOpticalFlowPyrLK takes pyramids built for a window at least its own), a larger not.
+  if (params.win > prev.win() || params.win > next.win()) {
+    return Status::kBadParameter;
   }
   int32_t max_level = params.levels;
   if (prev.levels_above_base() < max_level) {

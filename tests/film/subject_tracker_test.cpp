@@ -1,7 +1,7 @@
-// PER-001..PER-005 median-flow subject tracking on the project's KLT: follows a textured subject
+// PER-001..PER-006 median-flow subject tracking on the project's KLT: follows a textured subject
 // that moves and grows over a different background, reports loss, refuses bad boxes, and stays on a
-// flat, thin subject that the camera holds still while the textured ground slides past, and repeats
-// itself when started again.
+// flat, thin subject that the camera holds still while the textured ground slides past (also one
+// narrower than the KLT window), and repeats itself when started again.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -55,6 +55,26 @@ TEST(SubjectTracker, PER002_ASubjectThatVanishesIsLost) {
   ASSERT_EQ(prev->build({a.data(), kW, kH, kW}, p.levels, p.win), klt::Status::kOk);
   ASSERT_EQ(next->build({b.data(), kW, kH, kW}, p.levels, p.win), klt::Status::kOk);
   EXPECT_EQ(tr.step(*prev, *next, p), TrackerState::kLost);
+  // A box smaller than the window with box-sized windows (PER-006): lost on the first pass, tracked
+  // again with the full window, lost again, and the step's work counts both passes.
+  std::vector<std::uint8_t> c, d;
+  render(c, 300, 240, 12, 18, 1.0f);
+  render(d, 300, 240, 0, 0, 1.0f);
+  for (int y = 140; y < 340; ++y)
+    for (int x = 230; x < 370; ++x) d[y * kW + x] = 128;
+  ASSERT_EQ(prev->build({c.data(), kW, kH, kW}, p.levels, p.win), klt::Status::kOk);
+  ASSERT_EQ(next->build({d.data(), kW, kH, kW}, p.levels, p.win), klt::Status::kOk);
+  SubjectTrackerConfig sized;
+  sized.box_sized_windows = true;
+  ASSERT_TRUE(tr.configure(sized));
+  ASSERT_TRUE(tr.set_box({300, 240, 12, 18}, kW, kH));
+  EXPECT_EQ(tr.step(*prev, *next, p), TrackerState::kLost);
+  const std::uint32_t one_pass = 2 * (SubjectTrackerConfig{}.grid * SubjectTrackerConfig{}.grid + SubjectTracker::kRingPoints);
+  EXPECT_EQ(tr.work_last_step(), 2 * one_pass);
+  ASSERT_TRUE(tr.configure(SubjectTrackerConfig{}));
+  ASSERT_TRUE(tr.set_box({300, 240, 12, 18}, kW, kH));
+  EXPECT_EQ(tr.step(*prev, *next, p), TrackerState::kLost);
+  EXPECT_EQ(tr.work_last_step(), one_pass);
 }
 
 TEST(SubjectTracker, PER003_BadBoxesAreRefused) {
@@ -91,19 +111,20 @@ void render_person(std::vector<std::uint8_t>& img, float cx, float cy, float w, 
 
 // Tracks the still person of render_person over ground panning 5 px a frame for 12 frames; returns
 // how far the box's centre ended from the person's and its height over the true height.
-void track_still_person_over_panning_ground(const SubjectTrackerConfig& cfg, float& centre_error_px, float& height_ratio) {
+void track_still_person_over_panning_ground(const SubjectTrackerConfig& cfg, float& centre_error_px, float& height_ratio,
+                                            float w = 26, float h = 64, float pan_px_per_frame = 5.0f) {
   auto prev = std::make_unique<klt::Pyramid>();
   auto next = std::make_unique<klt::Pyramid>();
   std::vector<std::uint8_t> img;
   klt::KltParams p;
   SubjectTracker tr;
   ASSERT_TRUE(tr.configure(cfg));
-  const float cx = 320, cy = 240, w = 26, h = 64;
+  const float cx = 320, cy = 240;
   ASSERT_TRUE(tr.set_box({cx, cy, w, h}, kW, kH));
   render_person(img, cx, cy, w, h, 0.0f);
   ASSERT_EQ(prev->build({img.data(), kW, kH, kW}, p.levels, p.win), klt::Status::kOk);
   for (int f = 1; f <= 12 && tr.state() == TrackerState::kTracking; ++f) {
-    render_person(img, cx, cy, w, h, 5.0f * static_cast<float>(f));
+    render_person(img, cx, cy, w, h, pan_px_per_frame * static_cast<float>(f));
     ASSERT_EQ(next->build({img.data(), kW, kH, kW}, p.levels, p.win), klt::Status::kOk);
     tr.step(*prev, *next, p);
     std::swap(prev, next);
@@ -127,6 +148,30 @@ TEST(SubjectTracker, PER004_StaysOnAFlatSubjectWhileTheGroundSlidesPast) {
   std::printf("PER-004: box centre %.2f px off, height x%.3f (without ring and base level: %.2f px, x%.3f)\n", err, ratio, old_err,
               old_ratio);
   EXPECT_GT(old_err, 10.0f);
+}
+
+// PER-006: a person narrower than the KLT window (10 x 36 px; the window is 21), the ground sliding
+// past 2 px a frame: with windows the size of the box (box_sized_windows, the video path's setting)
+// its points see more of the person than of the ground, and the box stays on it; with the full
+// window most of each window is ground. (At 3 and 4 px a frame both drift: 12 and 23 px against 26
+// and 37 px after 12 frames.)
+TEST(SubjectTracker, PER006_BoxSizedWindowsKeepASmallFlatSubject) {
+  SubjectTrackerConfig sized;
+  sized.box_sized_windows = true;
+  float err = 0, ratio = 0, full_err = 0, full_ratio = 0;
+  track_still_person_over_panning_ground(sized, err, ratio, 10, 36, 2.0f);
+  track_still_person_over_panning_ground(SubjectTrackerConfig{}, full_err, full_ratio, 10, 36, 2.0f);
+  std::printf("PER-006: 10 x 36 px person: box centre %.2f px off, height x%.3f (full window: %.2f px, x%.3f)\n", err, ratio,
+              full_err, full_ratio);
+  EXPECT_LT(err, 5.0f);  // measured 3.20 px (full window 13.18 px) after a 24 px pan
+  EXPECT_NEAR(ratio, 1.0f, 0.15f);
+  EXPECT_GT(full_err, 10.0f);
+  // A box as large as the window is tracked as before, bit for bit.
+  float big_err = 0, big_ratio = 0, big_full_err = 0, big_full_ratio = 0;
+  track_still_person_over_panning_ground(sized, big_err, big_ratio, 26, 64);
+  track_still_person_over_panning_ground(SubjectTrackerConfig{}, big_full_err, big_full_ratio, 26, 64);
+  EXPECT_EQ(big_err, big_full_err);
+  EXPECT_EQ(big_ratio, big_full_ratio);
 }
 
 // PER-005: a track started again (reset, or configure, then the same first box) gives the same boxes

@@ -64,7 +64,7 @@ TEST(KltBadInput, WholeCallErrors) {
   bad.eps = std::numeric_limits<double>::quiet_NaN();
   EXPECT_EQ(klt::track(a, c, in.data(), 10, bad, out.data(), st.data(), nullptr), klt::Status::kBadParameter);
   bad = prm;
-  bad.win = 15;  // the pyramids were built for 21
+  bad.win = 23;  // larger than the 21 the pyramids were built for (KLT-026)
   EXPECT_EQ(klt::track(a, c, in.data(), 10, bad, out.data(), st.data(), nullptr), klt::Status::kBadParameter);
   EXPECT_EQ(klt::track(a, c, in.data(), klt::kMaxPoints, prm, out.data(), st.data(), nullptr), klt::Status::kOk);
   for (klt::Path path : {klt::Path::kSse41, klt::Path::kAvx2, klt::Path::kNeon}) {
@@ -72,6 +72,55 @@ TEST(KltBadInput, WholeCallErrors) {
     bad.path = path;
     const klt::Status s = klt::track(a, c, in.data(), 10, bad, out.data(), st.data(), nullptr);
     EXPECT_EQ(s, klt::path_available(path) ? klt::Status::kOk : klt::Status::kPathUnavailable);
+  }
+}
+
+// KLT-026: a window smaller than the pyramids' is tracked in them, bit for bit as on pyramids built
+// for it (the larger border holds the smaller one's values), on every available path.
+TEST(KltBadInput, KLT026_ASmallerWindowTracksAsOnPyramidsBuiltForIt) {
+  static klt::Pyramid big0, big1, small0, small1;
+  std::vector<uint8_t> img0(640 * 480), img1(640 * 480);
+  for (int y = 0; y < 480; ++y) {
+    for (int x = 0; x < 640; ++x) {
+      // A smooth texture, moved 2 px right and 1 px down between the frames.
+      const auto at = [](double u, double v) {
+        return static_cast<uint8_t>(128 + 60 * std::sin(u * 0.21 + v * 0.05) + 50 * std::cos(v * 0.17 - u * 0.08));
+      };
+      img0[static_cast<size_t>(y * 640 + x)] = at(x, y);
+      img1[static_cast<size_t>(y * 640 + x)] = at(x - 2, y - 1);
+    }
+  }
+  const klt::ImageView v0{img0.data(), 640, 480, 640}, v1{img1.data(), 640, 480, 640};
+  ASSERT_EQ(big0.build(v0, 2, 21), klt::Status::kOk);
+  ASSERT_EQ(big1.build(v1, 2, 21), klt::Status::kOk);
+  ASSERT_EQ(small0.build(v0, 2, 9), klt::Status::kOk);
+  ASSERT_EQ(small1.build(v1, 2, 9), klt::Status::kOk);
+  std::vector<klt::Point2f> in;
+  for (int k = 0; k < 60; ++k) in.push_back(klt::Point2f{20.3f + 10.0f * static_cast<float>(k), 15.6f + 7.0f * static_cast<float>(k)});
+  for (klt::Path path : {klt::Path::kScalar, klt::Path::kSse41, klt::Path::kAvx2, klt::Path::kNeon}) {
+    if (!klt::path_available(path)) continue;
+    klt::KltParams prm;
+    prm.win = 9;
+    prm.levels = 2;
+    prm.path = path;
+    std::vector<klt::Point2f> in_big(60), in_small(60);
+    std::vector<klt::PointStatus> s_big(60), s_small(60);
+    std::vector<float> e_big(60), e_small(60);
+    ASSERT_EQ(klt::track(big0, big1, in.data(), 60, prm, in_big.data(), s_big.data(), e_big.data()), klt::Status::kOk);
+    ASSERT_EQ(klt::track(small0, small1, in.data(), 60, prm, in_small.data(), s_small.data(), e_small.data()), klt::Status::kOk);
+    int tracked = 0;
+    for (int k = 0; k < 60; ++k) {
+      EXPECT_EQ(s_big[k], s_small[k]) << k;
+      EXPECT_EQ(in_big[k].x, in_small[k].x) << k;
+      EXPECT_EQ(in_big[k].y, in_small[k].y) << k;
+      EXPECT_EQ(e_big[k], e_small[k]) << k;
+      if (s_big[k] == klt::PointStatus::kTracked) {
+        ++tracked;
+        EXPECT_NEAR(in_big[k].x - in[k].x, 2.0f, 0.05f) << k;
+        EXPECT_NEAR(in_big[k].y - in[k].y, 1.0f, 0.05f) << k;
+      }
+    }
+    EXPECT_GE(tracked, 50);
   }
 }
 

@@ -244,6 +244,7 @@ StyleExtraction extract_style_from_video(const DemoVideo& video, const double so
   static film::FrontEnd front;  // ~9 MiB: static storage
   film::FrontEndConfig config{};
   config.subject.min_box_px = static_cast<float>(kMinDemoBoxPx);
+  config.subject.box_sized_windows = true;  // a small, flat subject's own points (subject_tracker.hpp)
   front.configure(config);
   const double fps = kModelFps;
   std::vector<float> fg, bg;

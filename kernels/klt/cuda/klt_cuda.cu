@@ -163,7 +163,7 @@ Status CudaTracker::track(const Pyramid& prev, const Pyramid& next, const Point2
   if (prev.width() != next.width() || prev.height() != next.height()) {
     return Status::kSizeMismatch;
   }
-  if (params.win != prev.win() || params.win != next.win()) {
+  if (params.win > prev.win() || params.win > next.win()) {  // as the CPU paths (tracker.cpp)
     return Status::kBadParameter;
   }
   if (n < 0 || n > kMaxPoints) {
