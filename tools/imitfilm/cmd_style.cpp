@@ -137,6 +137,10 @@ int run(int argc, char** argv) {
     w.end_object();
     w.finish();
   } else {
+    if (ex.source_width > 0 && (ex.source_width != 640 || ex.source_height != 480 || ex.source_frames != ex.frames)) {
+      std::printf("video: %d frames at %g fps, %dx%d; read at 4 fps, its centre 4:3 part scaled to 640x480\n", ex.source_frames,
+                  ex.source_fps > 0 ? ex.source_fps : 4.0, ex.source_width, ex.source_height);
+    }
     std::printf("%d frames, %zu snippets, %zu segment(s):\n", ex.frames, n_snippets, sf.n_segments);
     for (std::size_t i = 0; i < sf.n_segments; ++i) {
       const film::StyleSegment& s = sf.segments[i];
