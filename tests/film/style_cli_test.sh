@@ -1,5 +1,5 @@
 #!/bin/sh
-# STY-010..012 `imitfilm style` end to end on rendered demos, and its bad-input errors.
+# STY-010..013 `imitfilm style` end to end on rendered demos, and its bad-input errors.
 set -eu
 imitfilm="$1"
 work="$(mktemp -d)"
@@ -29,6 +29,12 @@ far_box="$(tr -d ' \n' < "$work/far.json" | grep -o '"box":\[[^]]*\]' | head -1 
 "$imitfilm" style --video "$work/far.avi" --box "$far_box" --json > "$work/far_style.json" || { echo "the 3 px box was refused"; exit 1; }
 segs="$(grep -c '"duration_s"' "$work/far_style.json")"
 [ "$segs" = 1 ] && grep -q '"style": "fly-through"' "$work/far_style.json" || { echo "the far fly-through was not read as one fly-through:"; cat "$work/far_style.json"; exit 1; }
+# STY-013 a detector's boxes (tools/imitation/demo_detections.hpp): the first box may come from
+# them, and the JSON says how many frames took one.
+printf '# time_s,x,y,w,h\n0,%s\n' "$far_box" > "$work/far.det"
+"$imitfilm" style --video "$work/far.avi" --detections "$work/far.det" --json > "$work/det.json" || { echo "--detections was refused"; exit 1; }
+grep -q '"frames_with_detections": 1' "$work/det.json" || { echo "the detection was not used:"; cat "$work/det.json"; exit 1; }
+printf '0,1,2,3\n' > "$work/bad.det"
 # Bad input: each gets exit status 2 or 3 and a message; nothing is written.
 set +e
 "$imitfilm" style --video "$work/missing.avi" --box 1,2,30,40 --out "$work/x.style" 2> "$work/err1"; s1=$?
@@ -37,11 +43,17 @@ set +e
 "$imitfilm" style --labels "$work/short.json" 2> "$work/err3"; s3=$?
 "$imitfilm" style --labels "$work/demo.json" --demo-motion guessed 2> "$work/err4"; s4=$?
 "$imitfilm" style --video "$work/far.avi" --box 285,209,1,8 2> "$work/err5"; s5=$?
+"$imitfilm" style --labels "$work/demo.json" --detections "$work/far.det" 2> "$work/err6"; s6=$?
+"$imitfilm" style --video "$work/far.avi" --detections "$work/none.det" 2> "$work/err7"; s7=$?
+"$imitfilm" style --video "$work/far.avi" --detections "$work/bad.det" 2> "$work/err8"; s8=$?
 set -e
 [ "$s1" = 3 ] && grep -q "cannot read the video" "$work/err1"
 [ "$s2" = 2 ] && grep -q "does not lie inside" "$work/err2"
 [ "$s3" = 2 ] && grep -q "at least one snippet" "$work/err3"
 [ "$s4" = 2 ] && grep -q "wants labels or estimated" "$work/err4"
 [ "$s5" = 2 ] && grep -q "under 1.5 px" "$work/err5"
+[ "$s6" = 2 ] && grep -q "goes with --video" "$work/err6"
+[ "$s7" = 3 ] && grep -q "cannot read the detections file" "$work/err7"
+[ "$s8" = 2 ] && grep -q "bad.det:1: not five numbers" "$work/err8"
 test ! -e "$work/x.style"
 echo "style_cli: ok"

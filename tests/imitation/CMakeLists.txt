@@ -50,8 +50,9 @@ if(IMITFILM_HOST_TOOLS AND NOT CMAKE_CROSSCOMPILING AND TARGET imitfilm_imitatio
     LIBS imitfilm_imitation_test_fixture imitfilm_models_features)
 
   # IMT-090..IMT-095: demo videos of other frame rates and picture sizes, as the models see them.
+  # IMT-096..IMT-098: a detector's boxes for a demo video.
   imitfilm_add_gtest(imitation_demo_video_tests
-    SOURCES demo_video_test.cpp
+    SOURCES demo_video_test.cpp demo_detections_test.cpp
     LIBS imitfilm_imitation_test_fixture)
 
   # IMT-030..IMT-036: bad input to `imitfilm imitate`: a clear error, never a flight.

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# IMT-030..IMT-037: `imitfilm imitate` refuses bad input with a non-zero exit and a message on
+# IMT-030..IMT-038: `imitfilm imitate` refuses bad input with a non-zero exit and a message on
 # stderr that names the problem, and never flies (no flight.log, nothing in --out).
 # Run by ctest as: cli_imitate_bad_input_test.sh <imitfilm binary> <work folder>
 set -u
@@ -69,6 +69,10 @@ expect_fail "box negative" "does not lie inside the 640x480 image" --demo "$WORK
 expect_fail "box under 1.5 px wide" "under 1.5 px" --demo "$WORK/demo.avi" --box 300,200,1,40
 # IMT-036: a demo video without a box.
 expect_fail "video without box" "--box" --demo "$WORK/demo.avi"
+# IMT-038: a detector's boxes that are not boxes, or a file that is not there.
+printf '0,300,200,20\n' > "$WORK/bad.det"
+expect_fail "bad detections" "bad.det:1: not five numbers" --demo "$WORK/demo.avi" --box 280,180,60,120 --detections "$WORK/bad.det"
+expect_fail "missing detections" "cannot read the detections file" --demo "$WORK/demo.avi" --detections "$WORK/none.det"
 # IMT-037: an unknown source for the demo camera's initial actions.
 expect_fail "unknown demo actions" "wants labels or estimated" --demo "$WORK/demo.json" --demo-motion guessed
 

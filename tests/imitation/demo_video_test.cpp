@@ -43,17 +43,6 @@ std::vector<cv::Mat> numbered_frames(int n, cv::Size size) {
 }
 int index_of(const cv::Mat& f) { return static_cast<int>(std::lround((cv::mean(f)[0] - 40.0) / 4.0)); }
 
-// The message `what` throws, or "" when it does not throw.
-template <typename F>
-std::string error_of(F what) {
-  try {
-    what();
-  } catch (const std::runtime_error& e) {
-    return e.what();
-  }
-  return "";
-}
-
 class DemoVideoTest : public ::testing::Test {
  protected:
   void SetUp() override { dir_ = testing::make_temp_dir("demo_video"); }
@@ -114,7 +103,7 @@ TEST_F(DemoVideoTest, IMT092_WidePicturesKeepTheirCentreFourByThreePartScaledTo6
   EXPECT_DOUBLE_EQ(m[3], 60.0);
   // A box in a side band is outside what the models see: refused with where it must lie.
   const double side[4] = {40, 300, 30, 90};
-  const std::string e = error_of([&] { demo_box_in_model_picture(v, side, m); });
+  const std::string e = testing::error_of([&] { demo_box_in_model_picture(v, side, m); });
   EXPECT_NE(e.find("centre 4:3 part of the 1280x720 video"), std::string::npos) << e;
   EXPECT_NE(e.find("x 160..1120"), std::string::npos) << e;
   // A tall picture keeps its centre rows.
@@ -166,12 +155,12 @@ TEST_F(DemoVideoTest, IMT093_ARenderedDemoAt28FpsAnd1280x960ReadsAsAt4FpsAnd640x
 
 TEST_F(DemoVideoTest, IMT094_VideosBelowFourFpsOrTooSmallAreRefusedWithTheReason) {
   write_video(dir_ + "/slow.avi", numbered_frames(6, cv::Size(640, 480)), 2.0);
-  const std::string slow = error_of([&] { (void)read_demo_video(dir_ + "/slow.avi"); });
+  const std::string slow = testing::error_of([&] { (void)read_demo_video(dir_ + "/slow.avi"); });
   EXPECT_NE(slow.find("2 frames per second; the models need at least 4"), std::string::npos) << slow;
   write_video(dir_ + "/small.avi", numbered_frames(6, cv::Size(120, 90)), 4.0);
-  const std::string small = error_of([&] { (void)read_demo_video(dir_ + "/small.avi"); });
+  const std::string small = testing::error_of([&] { (void)read_demo_video(dir_ + "/small.avi"); });
   EXPECT_NE(small.find("at least 160x120"), std::string::npos) << small;
-  const std::string missing = error_of([&] { (void)read_demo_video(dir_ + "/missing.avi"); });
+  const std::string missing = testing::error_of([&] { (void)read_demo_video(dir_ + "/missing.avi"); });
   EXPECT_EQ(missing.rfind("cannot read", 0), 0u) << missing;
 }
 
@@ -180,7 +169,7 @@ TEST_F(DemoVideoTest, IMT095_ABoxUnder1Point5PxOnceScaledIsRefused) {
   const DemoVideo v = read_demo_video(dir_ + "/big.avi");
   const double box[4] = {600, 400, 2.5, 40};  // 1.25 px wide at 640x480
   double m[4];
-  const std::string e = error_of([&] { demo_box_in_model_picture(v, box, m); });
+  const std::string e = testing::error_of([&] { demo_box_in_model_picture(v, box, m); });
   EXPECT_NE(e.find("under 1.5 px"), std::string::npos) << e;
   const double ok[4] = {600, 400, 4, 40};
   demo_box_in_model_picture(v, ok, m);

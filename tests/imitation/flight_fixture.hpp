@@ -4,6 +4,7 @@
 // the subject, setpoints in the flight log within the limits of DESIGN.md section 7).
 
 #include <cstdint>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -15,6 +16,17 @@ namespace imitfilm::imitation::testing {
 // A fresh folder under /tmp, removed by the caller's remove_tree() (or left for inspection).
 std::string make_temp_dir(const char* tag);
 void remove_tree(const std::string& dir);
+
+// The message of the std::runtime_error `what()` throws; "" when it does not throw.
+template <typename F>
+std::string error_of(F what) {
+  try {
+    what();
+  } catch (const std::runtime_error& e) {
+    return e.what();
+  }
+  return "";
+}
 
 // Renders the demo of `style` (`seed`, `demo_s` long, exact Y8 frames) into `dir`, extracts its
 // style and returns the style file bytes. With `segment_s` > 0 the first segment alone is kept,

@@ -24,7 +24,7 @@ bool ends_with(const std::string& s, const char* suffix) {
 }
 }  // namespace
 
-DemoInput load_demo(const std::string& path, const double* box, DemoMotion motion) {
+DemoInput load_demo(const std::string& path, const double* box, DemoMotion motion, const char* detections) {
   DemoInput d;
   d.description = path.substr(path.rfind('/') + 1);
   if (ends_with(path, ".json")) {
@@ -42,9 +42,16 @@ DemoInput load_demo(const std::string& path, const double* box, DemoMotion motio
     d.style = extract_style_from_labels(path, Segmenter::kChangePoints, motion);
     return d;
   }
-  if (box == nullptr) throw std::runtime_error("a demo video needs the subject's first box: --box x,y,w,h");
+  if (box == nullptr && detections == nullptr) {
+    throw std::runtime_error("a demo video needs the subject's first box: --box x,y,w,h (or --detections FILE with one at time 0)");
+  }
   DemoVideo video = read_demo_video(path);  // its frames at 4 fps, 640x480 (demo_video.hpp)
-  d.style = extract_style_from_video(video, box);
+  if (detections != nullptr) {
+    const DemoDetections det = read_demo_detections(detections, video);
+    d.style = extract_style_from_video(video, box, &det);
+  } else {
+    d.style = extract_style_from_video(video, box);
+  }
   d.frames = std::move(video.frames);
   return d;
 }

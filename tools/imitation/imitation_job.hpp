@@ -17,7 +17,10 @@ namespace imitfilm::imitation {
 // A demo from the simulator's labels file (NAME.json with its exact frames) or from a video and
 // the subject's first box (x, y, w, h; required for a video). `actions`: where a labels file's
 // initial actions come from (a video's are always estimated).
-DemoInput load_demo(const std::string& path, const double* box, DemoMotion motion = DemoMotion::kLabels);
+// A video may also come with a detector's boxes (`detections`, demo_detections.hpp; may be null),
+// which can give the first box too.
+DemoInput load_demo(const std::string& path, const double* box, DemoMotion motion = DemoMotion::kLabels,
+                    const char* detections = nullptr);
 // Only a style file: no frames, no curve.
 DemoInput demo_from_style_file(const std::string& path, std::vector<std::uint8_t>& raw);
 // The style file bytes of a demo's extraction.

@@ -239,8 +239,22 @@ StyleExtraction extract_style_from_video(const std::string& path, const double b
 }
 
 StyleExtraction extract_style_from_video(const DemoVideo& video, const double source_box[4], Segmenter segmenter) {
+  return extract_style_from_video(video, source_box, nullptr, segmenter);
+}
+
+StyleExtraction extract_style_from_video(const DemoVideo& video, const double* source_box, const DemoDetections* detections,
+                                         Segmenter segmenter) {
+  if (detections != nullptr && detections->found.size() != video.frames.size()) {
+    throw std::runtime_error("the detections were read for another video");
+  }
   double box[4];
-  demo_box_in_model_picture(video, source_box, box);  // throws with the reason
+  if (source_box != nullptr) {
+    demo_box_in_model_picture(video, source_box, box);  // throws with the reason
+  } else if (detections != nullptr && !detections->found.empty() && detections->found[0] != 0) {
+    std::copy(detections->box[0].begin(), detections->box[0].end(), box);
+  } else {
+    throw std::runtime_error("no first box: give --box x,y,w,h, or a detection at the video's first frame (time 0)");
+  }
   static film::FrontEnd front;  // ~9 MiB: static storage
   film::FrontEndConfig config{};
   config.subject.min_box_px = static_cast<float>(kMinDemoBoxPx);
@@ -261,8 +275,19 @@ StyleExtraction extract_style_from_video(const DemoVideo& video, const double so
         throw std::runtime_error(why);
       }
       ff.fg = film::make_fg_feature(b.cx, b.cy, b.w, b.h, 640, 480, 0.0, 1.0);  // frame 0 has no motion
-    } else if (front.step(view, static_cast<float>(1.0 / fps), nullptr, 0.0, 1.0, ff) != film::FrontEndStatus::kOk) {
-      throw std::runtime_error("frame " + std::to_string(frames) + " could not be processed");
+    } else {
+      // A detector's box where there is one (the port replaces the track), else the tracker's.
+      const std::size_t f = static_cast<std::size_t>(frames);
+      film::PixelBox det{};
+      const bool detected = detections != nullptr && detections->found[f] != 0;
+      if (detected) {
+        const std::array<double, 4>& d = detections->box[f];
+        det = film::PixelBox{static_cast<float>(d[0] + d[2] / 2), static_cast<float>(d[1] + d[3] / 2), static_cast<float>(d[2]),
+                             static_cast<float>(d[3])};
+      }
+      if (front.step(view, static_cast<float>(1.0 / fps), detected ? &det : nullptr, 0.0, 1.0, ff) != film::FrontEndStatus::kOk) {
+        throw std::runtime_error("frame " + std::to_string(frames) + " could not be processed");
+      }
     }
     fg.insert(fg.end(), ff.fg.begin(), ff.fg.end());
     bg.insert(bg.end(), ff.bg.begin(), ff.bg.end());
@@ -278,6 +303,7 @@ StyleExtraction extract_style_from_video(const DemoVideo& video, const double so
   r.source_width = video.source_width;
   r.source_height = video.source_height;
   r.source_frames = video.source_frames;
+  r.detections_used = detections != nullptr ? detections->used : -1;
   return r;
 }
 

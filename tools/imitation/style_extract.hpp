@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "film/style/style_file.hpp"
+#include "tools/imitation/demo_detections.hpp"
 #include "tools/imitation/demo_video.hpp"
 
 namespace imitfilm::imitation {
@@ -26,6 +27,7 @@ struct StyleExtraction {
   // taken at 4 fps and scaled to 640x480 (demo_video.hpp).
   double source_fps = 0.0;
   int source_width = 0, source_height = 0, source_frames = 0;
+  int detections_used = -1;  // frames that took a detector's box (-1: no detections given)
 };
 
 // From per-frame features (frames x 6 and frames x 128, frame-major). `segment` false: one segment
@@ -68,6 +70,11 @@ StyleExtraction extract_style_from_video(const std::string& video_path, const do
                                          Segmenter segmenter = Segmenter::kChangePoints);
 // The same from a video already read (read_demo_video), the box in the video's own pixels.
 StyleExtraction extract_style_from_video(const DemoVideo& video, const double box[4],
+                                         Segmenter segmenter = Segmenter::kChangePoints);
+// The same with a detector's boxes (demo_detections.hpp), handed to the front end's detector port
+// on the frames that have one (the tracker follows the subject in between). `box` may be null
+// when the detections have one on the first frame; it is then the first box.
+StyleExtraction extract_style_from_video(const DemoVideo& video, const double* box, const DemoDetections* detections,
                                          Segmenter segmenter = Segmenter::kChangePoints);
 
 // Writes the style file atomically (FILE.partial, then rename). Throws on failure.

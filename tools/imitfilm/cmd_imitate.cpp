@@ -1,4 +1,4 @@
-// imitfilm imitate (--style-file F | --demo FILE [--box x,y,w,h]) --scene-seed N --out DIR [--demo-motion labels|estimated] [--json]
+// imitfilm imitate (--style-file F | --demo FILE [--box x,y,w,h] [--detections FILE]) --scene-seed N --out DIR [--demo-motion labels|estimated] [--json]
 //
 // One-shot imitation in simulation (issue 8): the demo's style (from a style file, the simulator's
 // labels of a demo, or a demo video with the subject's first box), then the flight core's filming
@@ -30,6 +30,8 @@ constexpr cli::OptionSpec kOptions[] = {
      "a demo: the simulator's labels file (NAME.json) or a video of at least 4 fps (taken at 4 fps, its centre 4:3 part scaled to 640x480)"},
     {"box", cli::OptionKind::kValue,
      "with a demo video: the subject's first box x,y,w,h (top-left, in the video's pixels; at least 1.5 px each way once scaled to 640x480)"},
+    {"detections", cli::OptionKind::kValue,
+     "with a demo video: the subject's boxes from a detector, one per line: time_s,x,y,w,h (video pixels); may give the first box"},
     {"scene-seed", cli::OptionKind::kValue, "seed of the new scene to film (default 1)"},
     {"out", cli::OptionKind::kValue, "folder for the files (created)"},
     {"framing-gain", cli::OptionKind::kValue, "share of the framing error corrected per frame, 0..1 (default 0.5)"},
@@ -45,7 +47,7 @@ int run(int argc, char** argv) {
   cli::Args args;
   if (!args.parse(argc, argv, 1, kOptions, kNumOptions)) return fail(cli::kExitUsage, cmd, "%s", args.error());
   if (args.help()) {
-    cli::print_help(cmd, "(--style-file F | --demo FILE [--box x,y,w,h]) --scene-seed N --out DIR [--demo-motion labels|estimated] [--json]",
+    cli::print_help(cmd, "(--style-file F | --demo FILE [--box x,y,w,h] [--detections FILE]) --scene-seed N --out DIR [--demo-motion labels|estimated] [--json]",
                     "Flies the simulated drone in a new scene, imitating the demo's style segment by segment, over\n"
                     "the DJI link on a pseudo-terminal, on the flight core's runtime. Writes captured.avi,\n"
                     "side_by_side.avi (with a demo), flight.log, report.html and its plots.",
@@ -85,7 +87,7 @@ int run(int argc, char** argv) {
     if (style_file != nullptr) {
       demo = imitation::demo_from_style_file(style_file, raw);
     } else {
-      demo = imitation::load_demo(demo_path, have_box ? box : nullptr, motion);
+      demo = imitation::load_demo(demo_path, have_box ? box : nullptr, motion, args.value("detections"));
       raw = imitation::style_file_bytes(demo.style.file);
     }
   } catch (const std::exception& e) {

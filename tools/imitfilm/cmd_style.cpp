@@ -1,4 +1,4 @@
-// imitfilm style --video FILE [--box x,y,w,h | --labels FILE [--demo-motion labels|estimated]] [--out FILE.style] [--json]
+// imitfilm style (--video FILE [--box x,y,w,h] [--detections FILE] | --labels FILE [--demo-motion labels|estimated]) [--out FILE.style] [--json]
 //
 // Style extraction from one demo video (paper sections 4.1-4.2 and 4.5): per-frame features, 8-frame
 // snippets every 4 frames, the shipped integer autoencoders and style network (the same code the
@@ -32,6 +32,8 @@ constexpr cli::OptionSpec kOptions[] = {
      "the demo video (any format OpenCV reads, at least 4 fps; taken at 4 fps, its centre 4:3 part scaled to 640x480; with --labels it may be omitted)"},
     {"box", cli::OptionKind::kValue,
      "the subject's box in the first frame: x,y,w,h (top-left, in the video's pixels; at least 1.5 px each way once scaled to 640x480)"},
+    {"detections", cli::OptionKind::kValue,
+     "with --video: the subject's boxes from a detector, one per line: time_s,x,y,w,h (video pixels); may give the first box"},
     {"labels", cli::OptionKind::kValue, "the simulator's labels file of the demo (boxes, orientation, exact frames)"},
     {"out", cli::OptionKind::kValue, "write the style file here (FILE.style)"},
     {"paper-rule", cli::OptionKind::kFlag, "segment by the paper's running 0.6 drop rule instead of the best segmentation"},
@@ -45,7 +47,7 @@ int run(int argc, char** argv) {
   cli::Args args;
   if (!args.parse(argc, argv, 1, kOptions, kNumOptions)) return fail(cli::kExitUsage, cmd, "%s", args.error());
   if (args.help()) {
-    cli::print_help(cmd, "--video FILE [--box x,y,w,h | --labels FILE [--demo-motion labels|estimated]] [--out FILE.style] [--json]",
+    cli::print_help(cmd, "(--video FILE [--box x,y,w,h] [--detections FILE] | --labels FILE [--demo-motion labels|estimated]) [--out FILE.style] [--json]",
                     "Extracts the filming style of a demo video: the per-snippet probability curve of the five\n"
                     "styles, the single-style segments (the best segmentation of the whole demo by the style\n"
                     "network, or with --paper-rule the paper's 0.6 drop rule), and a style file with each\n"
@@ -56,11 +58,15 @@ int run(int argc, char** argv) {
   const char* video = args.value("video");
   const char* labels = args.value("labels");
   const char* box_text = args.value("box");
-  if (labels == nullptr && (video == nullptr || box_text == nullptr)) {
-    return fail(cli::kExitUsage, cmd, "give --labels FILE, or --video FILE with --box x,y,w,h (see --help)");
+  const char* detections = args.value("detections");
+  if (labels == nullptr && (video == nullptr || (box_text == nullptr && detections == nullptr))) {
+    return fail(cli::kExitUsage, cmd, "give --labels FILE, or --video FILE with --box x,y,w,h or --detections FILE (see --help)");
+  }
+  if (labels != nullptr && detections != nullptr) {
+    return fail(cli::kExitUsage, cmd, "--detections goes with --video: the labels already hold every box");
   }
   double box[4] = {0, 0, 0, 0};
-  if (labels == nullptr && cli::parse_double_list(box_text, box, 4) != 4) {
+  if (labels == nullptr && box_text != nullptr && cli::parse_double_list(box_text, box, 4) != 4) {
     return fail(cli::kExitUsage, cmd, "--box wants x,y,w,h in pixels, got '%s'", box_text);
   }
 
@@ -72,8 +78,17 @@ int run(int argc, char** argv) {
   imitation::StyleExtraction ex;
   try {
     const auto segmenter = args.has("paper-rule") ? imitation::Segmenter::kPaperRule : imitation::Segmenter::kChangePoints;
-    ex = labels != nullptr ? imitation::extract_style_from_labels(labels, segmenter, motion)
-                           : imitation::extract_style_from_video(video, box, segmenter);
+    if (labels != nullptr) {
+      ex = imitation::extract_style_from_labels(labels, segmenter, motion);
+    } else {
+      const imitation::DemoVideo v = imitation::read_demo_video(video);
+      if (detections != nullptr) {
+        const imitation::DemoDetections det = imitation::read_demo_detections(detections, v);
+        ex = imitation::extract_style_from_video(v, box_text != nullptr ? box : nullptr, &det, segmenter);
+      } else {
+        ex = imitation::extract_style_from_video(v, box, segmenter);
+      }
+    }
   } catch (const std::exception& e) {
     // A file that cannot be read is an I/O problem; anything else is bad input.
     const bool io = std::strncmp(e.what(), "cannot read", 11) == 0;
@@ -131,6 +146,7 @@ int run(int argc, char** argv) {
       w.field("width", ex.source_width);
       w.field("height", ex.source_height);
       w.field("frames", ex.source_frames);
+      if (ex.detections_used >= 0) w.field("frames_with_detections", ex.detections_used);
       w.end_object();
     }
     if (out_path != nullptr) w.field("style_file", out_path);
@@ -141,6 +157,7 @@ int run(int argc, char** argv) {
       std::printf("video: %d frames at %g fps, %dx%d; read at 4 fps, its centre 4:3 part scaled to 640x480\n", ex.source_frames,
                   ex.source_fps > 0 ? ex.source_fps : 4.0, ex.source_width, ex.source_height);
     }
+    if (ex.detections_used >= 0) std::printf("detections: on %d of the %d frames\n", ex.detections_used, ex.frames);
     std::printf("%d frames, %zu snippets, %zu segment(s):\n", ex.frames, n_snippets, sf.n_segments);
     for (std::size_t i = 0; i < sf.n_segments; ++i) {
       const film::StyleSegment& s = sf.segments[i];
