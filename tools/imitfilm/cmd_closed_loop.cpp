@@ -1,4 +1,4 @@
-// imitfilm closed-loop [--scenes N] [--styles LIST] [--mixed N] [--seed-offset K] [--out DIR] [--no-baseline] [--demo-motion labels|estimated] [--demo-input labels|video] [--json]
+// imitfilm closed-loop [--scenes N] [--styles LIST] [--mixed N] [--seed-offset K] [--out DIR] [--no-baseline] [--demo-motion labels|estimated] [--demo-input labels|video|video+detector] [--json]
 //
 // The closed-loop evaluation of issue 8, reported like the paper's Tables 4 and 5: for each style,
 // N demos (new seeds) each imitated in a new scene; the fraction of flights whose captured footage
@@ -29,6 +29,7 @@
 #include "models/features/extract.hpp"
 #include "sim/dataset/clip.hpp"
 #include "sim/dataset/clip_writer.hpp"
+#include "sim/closed_loop/sim_detector.hpp"
 #include "sim/groundtruth/labels_io.hpp"
 #include "tools/common/command.hpp"
 #include "tools/imitation/demo_camera_motion.hpp"
@@ -59,7 +60,7 @@ constexpr cli::OptionSpec kOptions[] = {
     {"demo-motion", cli::OptionKind::kValue,
      "the demo camera's motion (each segment's initial action) and the subject's orientation from the demo's labels (default) or estimated from its video as for a plain video: labels|estimated"},
     {"demo-input", cli::OptionKind::kValue,
-     "what each demo is read from: its labels and exact frames (default: the boxes the models were trained on), or its rendered MJPG video and first box as a plain video (the subject tracked, camera motion and orientation estimated): labels|video"},
+     "what each demo is read from: its labels and exact frames (default: the boxes the models were trained on), or its rendered MJPG video and first box as a plain video (the subject tracked, camera motion and orientation estimated), or that with the simulated detector's boxes once a second (DIR/*/demo.detections): labels|video|video+detector"},
 };
 constexpr std::size_t kNumOptions = sizeof kOptions / sizeof kOptions[0];
 
@@ -194,9 +195,30 @@ void fly_baseline(const imitation::DemoInput& demo, const std::string& dir, cons
 #endif
 }
 
+// The simulated detector's boxes for the demo (sim/closed_loop/sim_detector.hpp: the labels' box
+// with its noise, seeded by the demo's seed), once a second, written as DIR/demo.detections in the
+// format of tools/imitation/demo_detections.hpp: what a person detector run over the footage gives.
+std::string write_demo_detections(const std::string& dir, const sim::ClipLabels& labels, std::uint64_t seed) {
+  sim::DetectorConfig c;
+  c.seed = seed;
+  sim::SimDetector detector(c);
+  const std::string path = dir + "/demo.detections";
+  std::FILE* f = std::fopen(path.c_str(), "w");
+  if (f == nullptr) throw std::runtime_error("cannot write '" + path + "': " + std::strerror(errno));
+  std::fprintf(f, "# time_s,x,y,w,h: the simulated detector once a second (imitfilm closed-loop --demo-input video+detector)\n");
+  for (std::size_t i = 0; i < labels.frames.size(); ++i) {
+    const sim::Detection d = detector.detect(labels.frames[i]);  // every frame: the same random stream
+    if (i % 4 != 0 || !d.found) continue;
+    std::fprintf(f, "%.3f,%.3f,%.3f,%.3f,%.3f\n", static_cast<double>(i) / 4.0, d.cx_px - d.w_px / 2, d.cy_px - d.h_px / 2, d.w_px,
+                 d.h_px);
+  }
+  if (std::fclose(f) != 0) throw std::runtime_error("cannot write '" + path + "'");
+  return path;
+}
+
 // Reads the demo as a plain video: its MJPG frames and the subject's box in its first frame, from
-// the labels (what an operator would draw).
-imitation::DemoInput load_demo_video(const std::string& dir) {
+// the labels (what an operator would draw); with `detector`, also the simulated detector's boxes.
+imitation::DemoInput load_demo_video(const std::string& dir, bool detector, std::uint64_t seed) {
   const sim::ClipLabels labels = sim::read_labels(dir + "/demo.json");
   if (labels.frames.empty() || !labels.frames[0].visible) {
     throw std::runtime_error("the demo's first frame does not show the subject: no first box to read the video from");
@@ -204,12 +226,14 @@ imitation::DemoInput load_demo_video(const std::string& dir) {
   const sim::FrameTruth& f = labels.frames[0];
   const double box[4] = {f.box_x, f.box_y, f.box_w, f.box_h};
   if (!imitation::demo_box_fits(box)) throw std::runtime_error("the demo's first box is too small to track from");
-  return imitation::load_demo(dir + "/demo.avi", box, imitation::DemoMotion::kEstimated);
+  if (!detector) return imitation::load_demo(dir + "/demo.avi", box, imitation::DemoMotion::kEstimated);
+  const std::string detections = write_demo_detections(dir, labels, seed);
+  return imitation::load_demo(dir + "/demo.avi", box, imitation::DemoMotion::kEstimated, detections.c_str());
 }
 
 FlightRow fly_one(const std::optional<sim::Style>& style, std::uint64_t demo_seed, std::uint64_t scene_seed, double duration,
                   const std::string& dir, double framing_gain, int baseline_steps, imitation::DemoMotion motion,
-                  bool from_video) {
+                  bool from_video, bool with_detector) {
   FlightRow row;
   row.demo_style = style ? sim::to_string(*style) : "mixed";
   row.demo_seed = demo_seed;
@@ -234,7 +258,8 @@ FlightRow fly_one(const std::optional<sim::Style>& style, std::uint64_t demo_see
       if (i > 0) row.true_cuts_s.push_back(segs[i].start_s);
     }
     row.true_styles = true_styles;
-    imitation::DemoInput demo = from_video ? load_demo_video(dir) : imitation::load_demo(dir + "/demo.json", nullptr, motion);
+    imitation::DemoInput demo =
+        from_video ? load_demo_video(dir, with_detector, demo_seed) : imitation::load_demo(dir + "/demo.json", nullptr, motion);
     demo.description = row.demo_style + " demo, seed " + std::to_string(demo_seed);
     row.found_cuts_s = demo.style.cut_t_s;
     row.demo_classified = demo.style.file.n_segments == true_styles.size();
@@ -272,7 +297,7 @@ int run(int argc, char** argv) {
   cli::Args args;
   if (!args.parse(argc, argv, 1, kOptions, kNumOptions)) return fail(cli::kExitUsage, cmd, "%s", args.error());
   if (args.help()) {
-    cli::print_help(cmd, "[--scenes N] [--styles LIST] [--mixed N] [--seed-offset K] [--out DIR] [--no-baseline] [--baseline-single] [--demo-motion labels|estimated] [--demo-input labels|video] [--json]",
+    cli::print_help(cmd, "[--scenes N] [--styles LIST] [--mixed N] [--seed-offset K] [--out DIR] [--no-baseline] [--baseline-single] [--demo-motion labels|estimated] [--demo-input labels|video|video+detector] [--json]",
                     "Closed-loop evaluation (paper Tables 4 and 5): per style, N demos imitated in new scenes,\n"
                     "judged by the style network and by the simulator's geometric style tests; then mixed demos,\n"
                     "each also flown by the scratch baseline (Huang et al. 2019: action networks trained from\n"
@@ -316,10 +341,11 @@ int run(int argc, char** argv) {
     return fail(cli::kExitUsage, cmd, "--demo-motion wants labels or estimated, got '%s'", args.value("demo-motion"));
   }
   const std::string demo_input = args.value_or("demo-input", "labels");
-  if (demo_input != "labels" && demo_input != "video") {
-    return fail(cli::kExitUsage, cmd, "--demo-input wants labels or video, got '%s'", demo_input.c_str());
+  if (demo_input != "labels" && demo_input != "video" && demo_input != "video+detector") {
+    return fail(cli::kExitUsage, cmd, "--demo-input wants labels, video or video+detector, got '%s'", demo_input.c_str());
   }
-  const bool from_video = demo_input == "video";
+  const bool from_video = demo_input != "labels";
+  const bool with_detector = demo_input == "video+detector";
   if (from_video && motion == imitation::DemoMotion::kLabels && args.has("demo-motion")) {
     return fail(cli::kExitUsage, cmd, "--demo-input video estimates the demo's motion: --demo-motion labels does not apply");
   }
@@ -345,7 +371,7 @@ int run(int argc, char** argv) {
     for (long long k = 0; k < scenes; ++k) {
       const std::uint64_t demo_seed = off + 100 + static_cast<std::uint64_t>(k), scene_seed = off + 1000 + static_cast<std::uint64_t>(k);
       const std::string dir = out + "/" + sim::to_string(st) + "_" + std::to_string(k);
-      rows.push_back(fly_one(st, demo_seed, scene_seed, duration, dir, gain, single_steps, motion, from_video));
+      rows.push_back(fly_one(st, demo_seed, scene_seed, duration, dir, gain, single_steps, motion, from_video, with_detector));
       const FlightRow& r = rows.back();
       if (!args.json()) {
         std::fprintf(stderr, "  %-12s demo %3llu scene %4llu: %s, geometric %s%s%s (%.1f s)\n", r.demo_style.c_str(),
@@ -362,7 +388,7 @@ int run(int argc, char** argv) {
   for (long long k = 0; k < mixed; ++k) {
     const std::uint64_t demo_seed = off + 500 + static_cast<std::uint64_t>(k), scene_seed = off + 2000 + static_cast<std::uint64_t>(k);
     rows.push_back(fly_one(std::nullopt, demo_seed, scene_seed, 36.0, out + "/mixed_" + std::to_string(k), gain, mixed_steps, motion,
-                           from_video));
+                           from_video, with_detector));
     const FlightRow& r = rows.back();
     if (!args.json()) {
       std::fprintf(stderr, "  mixed        demo %3llu scene %4llu: %zu segments%s%s (%.1f s)\n",
@@ -456,7 +482,9 @@ int run(int argc, char** argv) {
                  "The demo read from: %s.\n\n",
                  scenes, wall,
                  motion == imitation::DemoMotion::kLabels ? "the labels' truth" : "estimated from the demo video",
-                 from_video ? "its MJPG video and the subject's first box (tracked)" : "its labels' boxes and exact frames");
+                 with_detector ? "its MJPG video, the subject's first box and the simulated detector's boxes once a second (tracked between them)"
+                 : from_video  ? "its MJPG video and the subject's first box (tracked)"
+                               : "its labels' boxes and exact frames");
     std::fprintf(md, "| style | flights | demo classified | footage classified as the demo's style | geometric judge passes | live self-check agreement |\n|---|---|---|---|---|---|\n");
     for (const sim::Style st : styles) {
       const Agg& a = agg[static_cast<std::size_t>(st)];
