@@ -46,12 +46,7 @@ DemoInput load_demo(const std::string& path, const double* box, DemoMotion motio
     throw std::runtime_error("a demo video needs the subject's first box: --box x,y,w,h (or --detections FILE with one at time 0)");
   }
   DemoVideo video = read_demo_video(path);  // its frames at 4 fps, 640x480 (demo_video.hpp)
-  if (detections != nullptr) {
-    const DemoDetections det = read_demo_detections(detections, video);
-    d.style = extract_style_from_video(video, box, &det);
-  } else {
-    d.style = extract_style_from_video(video, box);
-  }
+  d.style = extract_style_from_video_and_detections(video, box, detections);
   d.frames = std::move(video.frames);
   return d;
 }

@@ -7,7 +7,6 @@
 #include <cstring>
 #include <stdexcept>
 
-
 #include "film/perception/front_end.hpp"
 #include "film/style/segmenter.hpp"
 #include "models/features/extract.hpp"
@@ -305,6 +304,13 @@ StyleExtraction extract_style_from_video(const DemoVideo& video, const double* s
   r.source_frames = video.source_frames;
   r.detections_used = detections != nullptr ? detections->used : -1;
   return r;
+}
+
+StyleExtraction extract_style_from_video_and_detections(const DemoVideo& video, const double* box, const char* detections_path,
+                                                        Segmenter segmenter) {
+  if (detections_path == nullptr) return extract_style_from_video(video, box, nullptr, segmenter);
+  const DemoDetections det = read_demo_detections(detections_path, video);
+  return extract_style_from_video(video, box, &det, segmenter);
 }
 
 void write_style_file(const film::StyleFile& f, const std::string& path) {

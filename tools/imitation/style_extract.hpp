@@ -76,6 +76,9 @@ StyleExtraction extract_style_from_video(const DemoVideo& video, const double bo
 // when the detections have one on the first frame; it is then the first box.
 StyleExtraction extract_style_from_video(const DemoVideo& video, const double* box, const DemoDetections* detections,
                                          Segmenter segmenter = Segmenter::kChangePoints);
+// The same, the detections read from `detections_path` (read_demo_detections) where it is not null.
+StyleExtraction extract_style_from_video_and_detections(const DemoVideo& video, const double* box, const char* detections_path,
+                                                        Segmenter segmenter = Segmenter::kChangePoints);
 
 // Writes the style file atomically (FILE.partial, then rename). Throws on failure.
 void write_style_file(const film::StyleFile& f, const std::string& path);

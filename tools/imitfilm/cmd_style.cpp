@@ -69,7 +69,6 @@ int run(int argc, char** argv) {
   if (labels == nullptr && box_text != nullptr && cli::parse_double_list(box_text, box, 4) != 4) {
     return fail(cli::kExitUsage, cmd, "--box wants x,y,w,h in pixels, got '%s'", box_text);
   }
-
   imitation::DemoMotion motion = imitation::DemoMotion::kLabels;
   if (args.has("demo-motion") && !imitation::parse_demo_motion(args.value("demo-motion"), motion)) {
     return fail(cli::kExitUsage, cmd, "--demo-motion wants labels or estimated, got '%s'", args.value("demo-motion"));
@@ -78,17 +77,9 @@ int run(int argc, char** argv) {
   imitation::StyleExtraction ex;
   try {
     const auto segmenter = args.has("paper-rule") ? imitation::Segmenter::kPaperRule : imitation::Segmenter::kChangePoints;
-    if (labels != nullptr) {
-      ex = imitation::extract_style_from_labels(labels, segmenter, motion);
-    } else {
-      const imitation::DemoVideo v = imitation::read_demo_video(video);
-      if (detections != nullptr) {
-        const imitation::DemoDetections det = imitation::read_demo_detections(detections, v);
-        ex = imitation::extract_style_from_video(v, box_text != nullptr ? box : nullptr, &det, segmenter);
-      } else {
-        ex = imitation::extract_style_from_video(v, box, segmenter);
-      }
-    }
+    ex = labels != nullptr ? imitation::extract_style_from_labels(labels, segmenter, motion)
+                           : imitation::extract_style_from_video_and_detections(imitation::read_demo_video(video),
+                                                                                box_text != nullptr ? box : nullptr, detections, segmenter);
   } catch (const std::exception& e) {
     // A file that cannot be read is an I/O problem; anything else is bad input.
     const bool io = std::strncmp(e.what(), "cannot read", 11) == 0;
