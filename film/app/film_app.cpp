@@ -34,9 +34,9 @@ const char* to_string(FilmAppStatus s) {
   switch (s) {
     case FilmAppStatus::kOk: return "ok";
     case FilmAppStatus::kBadConfig: return "the film configuration was refused";
-    case FilmAppStatus::kModelsRefused: return "the shipped integer networks did not configure";
+    case FilmAppStatus::kModelsRefused: return "the integer networks (shipped, or --models) did not read or configure";
     case FilmAppStatus::kStyleMismatch:
-      return "the style file was made with other models (model digest differs): make it again with `imitfilm style`";
+      return "the style file was made with other models (model digest differs): make it again with `imitfilm style` and the models this flight flies";
     case FilmAppStatus::kFrontEndRefused: return "the perception front end refused its configuration";
     case FilmAppStatus::kScheduleMismatch: return "the board's task table does not list the film app's tasks in order";
     case FilmAppStatus::kActionOverrideRefused:
@@ -196,7 +196,11 @@ FilmAppStatus FilmApp::setup(const FilmConfig& config) {
   decode_style_file(candidate.style_file, candidate.style_file_size, candidate_style);
   static models::nets::QuantModels q;  // ~1 MiB, init only
   models::blob::BlobHeader header;
-  if (models::weights::load_shipped(q, &header) != models::blob::BlobStatus::kOk) return FilmAppStatus::kModelsRefused;
+  const ModelsOverride* other = models_override_;
+  models_blob_status_ = other == nullptr ? models::weights::load_shipped(q, &header)
+                        : other->blob == nullptr ? models::blob::BlobStatus::kTooSmall
+                                                 : models::nets::read_quant_blob(other->blob, other->size, q, &header);
+  if (models_blob_status_ != models::blob::BlobStatus::kOk) return FilmAppStatus::kModelsRefused;
   if (candidate_style.model_digest != header.data_digest) return FilmAppStatus::kStyleMismatch;
   // Substitute action networks, checked before the app's configuration changes (only the override
   // networks themselves are written; a refused configure never flies).
@@ -208,6 +212,7 @@ FilmAppStatus FilmApp::setup(const FilmConfig& config) {
   config_ = candidate;
   style_ = candidate_style;
   if (nets_.configure(q) != models::nets::IntStatus::kOk) return FilmAppStatus::kModelsRefused;
+  models_overridden_ = other != nullptr;
   overridden_ = action_override_ != nullptr;
   for (std::size_t i = 0; i < kMaxSegments; ++i) {
     segment_action_[i] = !overridden_ ? &nets_.action_net()

@@ -81,7 +81,7 @@ struct FilmDevices {
 enum class FilmAppStatus : std::uint8_t {
   kOk,
   kBadConfig,       // validate() refused the configuration (config_status() says why)
-  kModelsRefused,   // the shipped integer networks did not configure
+  kModelsRefused,   // the integer networks (shipped, or a ModelsOverride) did not read or configure
   kStyleMismatch,   // the style file was made with other models (digest differs)
   kFrontEndRefused,
   kScheduleMismatch,  // the board's table does not list the app's twelve tasks in order
@@ -112,6 +112,20 @@ enum class ActionOverrideStatus : std::uint8_t {
   kLayerRefused,  // a blob's layers were refused by the integer runtime (IntActionNet::configure)
 };
 const char* to_string(ActionOverrideStatus s);
+
+// Other models for the whole flight (FAPP-051): a quantised blob as `imitfilm train` writes it
+// (quant.imfb: encoders, style network, action network), flown in place of the shipped one, so a
+// trained variant can be flown and judged in closed loop without building it into the binary
+// (the host tools' --models DIR). The flight binary flies the shipped models only. configure()
+// reads and checks the blob (CRC, version, shapes, kernels/qnn's checks on each layer); the style
+// file must name its models (model digest = its data digest) and substitute action networks
+// (ActionNetOverride) must be made for it. The bytes need to live only until configure() returns.
+// Not in the flight log (a blob is ~150 KB, the config record at most 4 KiB): a log flown with
+// other models replays only with them.
+struct ModelsOverride {
+  const std::uint8_t* blob = nullptr;
+  std::size_t size = 0;
+};
 
 // Counters for people (health records, the report); never used to decide anything.
 struct FilmStats {
@@ -210,8 +224,8 @@ class FilmApp final : public rt::App {
 
   // The board's schedule (the twelve tasks of boards/common/work_bounds.hpp, in order).
   void set_schedule(const rt::ScheduleTable& table) { schedule_ = &table; }
-  // Live flight: checks the configuration, loads the shipped networks, checks the style file's
-  // model digest. Nothing after this may fail.
+  // Live flight: checks the configuration, loads the shipped networks (or a ModelsOverride's),
+  // checks the style file's model digest. Nothing after this may fail.
   FilmAppStatus configure(const FilmConfig& config, const FilmDevices& devices);
   FilmConfigStatus config_status() const { return config_status_; }
   StyleFileStatus style_status() const { return style_status_; }
@@ -225,6 +239,13 @@ class FilmApp final : public rt::App {
   models::blob::BlobStatus action_override_blob_status() const { return override_blob_status_; }
   // True when the configured flight uses substitute action networks.
   bool action_overridden() const { return overridden_; }
+  // Fly other models (ModelsOverride; nullptr: the shipped ones), an app-level setting like the
+  // action override: applied by every later configure() and configure_for_replay() until set back.
+  // A blob that does not read or configure is kModelsRefused; models_blob_status() says why.
+  void set_models_override(const ModelsOverride* m) { models_override_ = m; }
+  models::blob::BlobStatus models_blob_status() const { return models_blob_status_; }
+  // True when the configured flight flies other models than the shipped ones.
+  bool models_overridden() const { return models_overridden_; }
 
   const char* name() const override { return kName; }
   const rt::ScheduleTable& schedule() const override { return *schedule_; }
@@ -345,6 +366,9 @@ class FilmApp final : public rt::App {
   std::size_t override_entry_ = 0;
   models::blob::BlobStatus override_blob_status_ = models::blob::BlobStatus::kOk;
   bool overridden_ = false;
+  const ModelsOverride* models_override_ = nullptr;
+  models::blob::BlobStatus models_blob_status_ = models::blob::BlobStatus::kOk;
+  bool models_overridden_ = false;
   float fg_window_[kSnippetLen * kFgDim] = {};
   float bg_window_[kSnippetLen * kBgDim] = {};
   std::int8_t fg_emb_[32] = {};

@@ -3,6 +3,7 @@
 // commanding anything; its configuration record round-trips through write_config and
 // configure_for_replay, and garbage is refused with a message. FAPP-034: substitute action networks
 // (ActionNetOverride) are checked at configure time; a bad one is refused with a status that says why.
+// FAPP-051: other models in place of the shipped ones (ModelsOverride), checked the same way.
 #include <gtest/gtest.h>
 
 #include <array>
@@ -269,16 +270,26 @@ TEST_F(FilmAppTest, FAPP033_ReplayConfigurationRefusesGarbageWithAMessage) {
   EXPECT_EQ(tiny[4], 'x');
 }
 
-// An action blob of the shipped models' action network (write_quant_action_blob), with `digest`.
-std::vector<std::uint8_t> action_blob(std::uint64_t digest, bool bad_layer = false) {
+// The shipped networks as a blob naming `digest`: their action network alone
+// (write_quant_action_blob, FAPP-034's substitutes) or all of them (write_quant_blob, FAPP-051's
+// other models, as `imitfilm train` writes them); `bad_layer` puts a weight outside [-127, 127].
+std::vector<std::uint8_t> shipped_as_blob(std::uint64_t digest, bool whole, bool bad_layer) {
   static models::nets::QuantModels q;
   EXPECT_EQ(models::weights::load_shipped(q, nullptr), models::blob::BlobStatus::kOk);
-  if (bad_layer) q.m2a.w[3] = -128;  // outside the weights' [-127, 127]
-  std::vector<std::uint8_t> b(models::nets::quant_action_blob_capacity());
+  if (bad_layer) q.m2a.w[3] = -128;
+  std::vector<std::uint8_t> b(whole ? models::nets::quant_blob_capacity() : models::nets::quant_action_blob_capacity());
   std::size_t n = 0;
-  EXPECT_EQ(models::nets::write_quant_action_blob(q, digest, 9, b.data(), b.size(), n), models::blob::BlobStatus::kOk);
+  EXPECT_EQ(whole ? models::nets::write_quant_blob(q, digest, 5, b.data(), b.size(), n)
+                  : models::nets::write_quant_action_blob(q, digest, 9, b.data(), b.size(), n),
+            models::blob::BlobStatus::kOk);
   b.resize(n);
   return b;
+}
+std::vector<std::uint8_t> action_blob(std::uint64_t digest, bool bad_layer = false) {
+  return shipped_as_blob(digest, false, bad_layer);
+}
+std::vector<std::uint8_t> models_blob(std::uint64_t digest, bool bad_layer = false) {
+  return shipped_as_blob(digest, true, bad_layer);
 }
 
 TEST_F(FilmAppTest, FAPP034_BadActionNetworkOverrideIsRefusedAndSaysWhy) {
@@ -347,6 +358,66 @@ TEST_F(FilmAppTest, FAPP034_BadActionNetworkOverrideIsRefusedAndSaysWhy) {
   app().set_action_override(nullptr);
   EXPECT_EQ(app().configure(valid_config(), FilmDevices{}), FilmAppStatus::kOk);
   EXPECT_FALSE(app().action_overridden());
+}
+
+TEST_F(FilmAppTest, FAPP051_OtherModelsFlyInPlaceOfTheShippedOnesAndBadOnesAreRefused) {
+  const std::uint64_t other_digest = shipped_digest() ^ 0x5A5A;
+  const std::vector<std::uint8_t> other = models_blob(other_digest);
+  static FilmConfig made_for_other;  // large: static
+  ASSERT_TRUE(testing::make_config(made_for_other, other_digest));
+  made_for_other.inject_task = 0xFFFFFFFFu;
+  made_for_other.inject_every = 0;
+  ModelsOverride m{other.data(), other.size()};
+  app().set_models_override(&m);
+  // A style file of the shipped models does not fly with other models; one made with them does.
+  EXPECT_EQ(app().configure(valid_config(), FilmDevices{}), FilmAppStatus::kStyleMismatch);
+  ASSERT_EQ(app().configure(made_for_other, FilmDevices{}), FilmAppStatus::kOk);
+  EXPECT_TRUE(app().models_overridden());
+  EXPECT_EQ(app().style().model_digest, other_digest);
+  // Substitute action networks must be made for the models flown, not the shipped ones.
+  const std::vector<std::uint8_t> shipped_action = action_blob(shipped_digest());
+  const std::vector<std::uint8_t> other_action = action_blob(other_digest);
+  ActionNetOverride o;
+  o.blob[0] = shipped_action.data();
+  o.size[0] = shipped_action.size();
+  o.count = 1;
+  app().set_action_override(&o);
+  EXPECT_EQ(app().configure(made_for_other, FilmDevices{}), FilmAppStatus::kActionOverrideRefused);
+  EXPECT_EQ(app().action_override_status(), ActionOverrideStatus::kOtherModels);
+  o.blob[0] = other_action.data();
+  o.size[0] = other_action.size();
+  EXPECT_EQ(app().configure(made_for_other, FilmDevices{}), FilmAppStatus::kOk);
+  app().set_action_override(nullptr);
+  // The replay configuration flies them too, and without them the log does not replay.
+  std::vector<std::uint8_t> rec(kMaxFilmConfigBytes);
+  std::size_t n = 0;
+  ASSERT_EQ(encode_film_config(made_for_other, rec.data(), rec.size(), n), FilmConfigStatus::kOk);
+  char err[256] = "";
+  EXPECT_TRUE(app().configure_for_replay(rec.data(), n, err, sizeof err)) << err;
+  app().set_models_override(nullptr);
+  EXPECT_FALSE(app().configure_for_replay(rec.data(), n, err, sizeof err));
+  EXPECT_NE(std::string(err).find("model digest differs"), std::string::npos) << err;
+  // Bad blobs are refused with the reader's reason, never flown.
+  std::vector<std::uint8_t> damaged = other;
+  damaged[damaged.size() / 2] ^= 0x40;
+  const std::vector<std::uint8_t> garbage(300, 0x5A);
+  const std::vector<std::uint8_t> bad_layer = models_blob(other_digest, true);
+  const auto refused = [&](const std::uint8_t* blob, std::size_t size, models::blob::BlobStatus want, const char* what) {
+    ModelsOverride bad{blob, size};
+    app().set_models_override(&bad);
+    EXPECT_EQ(app().configure(made_for_other, FilmDevices{}), FilmAppStatus::kModelsRefused) << what;
+    EXPECT_EQ(app().models_blob_status(), want) << what << ": " << models::blob::to_string(app().models_blob_status());
+    app().set_models_override(nullptr);
+  };
+  refused(garbage.data(), garbage.size(), models::blob::BlobStatus::kBadMagic, "garbage");
+  refused(damaged.data(), damaged.size(), models::blob::BlobStatus::kBadCrc, "damaged");
+  refused(other.data(), other.size() - 1, models::blob::BlobStatus::kSizeMismatch, "truncated");
+  refused(nullptr, 0, models::blob::BlobStatus::kTooSmall, "null");
+  refused(bad_layer.data(), bad_layer.size(), models::blob::BlobStatus::kOk, "weight -128 (the layer is refused)");
+  EXPECT_GT(std::strlen(to_string(FilmAppStatus::kModelsRefused)), 20u);
+  // nullptr flies the shipped models again.
+  EXPECT_EQ(app().configure(valid_config(), FilmDevices{}), FilmAppStatus::kOk);
+  EXPECT_FALSE(app().models_overridden());
 }
 
 }  // namespace
