@@ -114,12 +114,10 @@ ScratchResult train_scratch_segment(const nets::FloatModels& shipped, std::uint6
   return r;
 }
 
-std::unique_ptr<nets::FloatModels> load_shipped_float_models(std::uint64_t& digest, std::string& error) {
-#ifdef IMITFILM_SHIPPED_WEIGHTS_DIR
-  const std::string path = std::string(IMITFILM_SHIPPED_WEIGHTS_DIR) + "/float.imfb";
+std::unique_ptr<nets::FloatModels> load_float_models(const std::string& path, std::uint64_t& digest, std::string& error) {
   std::ifstream in(path, std::ios::binary);
   if (!in) {
-    error = "cannot read the shipped float models '" + path + "'";
+    error = "cannot read the float models '" + path + "'";
     return nullptr;
   }
   const std::vector<std::uint8_t> b((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
@@ -127,11 +125,16 @@ std::unique_ptr<nets::FloatModels> load_shipped_float_models(std::uint64_t& dige
   blob::BlobHeader h;
   const blob::BlobStatus st = nets::read_float_blob(b.data(), b.size(), *m, &h);
   if (st != blob::BlobStatus::kOk) {
-    error = "the shipped float models '" + path + "' were refused: " + blob::to_string(st);
+    error = "the float models '" + path + "' were refused: " + blob::to_string(st);
     return nullptr;
   }
   digest = h.data_digest;
   return m;
+}
+
+std::unique_ptr<nets::FloatModels> load_shipped_float_models(std::uint64_t& digest, std::string& error) {
+#ifdef IMITFILM_SHIPPED_WEIGHTS_DIR
+  return load_float_models(std::string(IMITFILM_SHIPPED_WEIGHTS_DIR) + "/float.imfb", digest, error);
 #else
   (void)digest;
   error = "this build does not know where the shipped weights are";

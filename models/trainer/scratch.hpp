@@ -66,8 +66,10 @@ ScratchResult train_scratch_segment(const nets::FloatModels& shipped, std::uint6
 // the random weights. Throws std::runtime_error when t has no tuples.
 double fit_scratch_action(const ScratchTuples& t, const ScratchConfig& cfg, fl::ActionNetwork& out, double& initial_loss);
 
-// The shipped float models (models/weights/float.imfb); nullptr and `error` when unreadable.
-// `digest` receives the blob's data digest.
+// The float models in `path` (a float.imfb `imitfilm train` wrote); nullptr and `error` when
+// unreadable. `digest` receives the blob's data digest.
+std::unique_ptr<nets::FloatModels> load_float_models(const std::string& path, std::uint64_t& digest, std::string& error);
+// The shipped float models (models/weights/float.imfb), the same way.
 std::unique_ptr<nets::FloatModels> load_shipped_float_models(std::uint64_t& digest, std::string& error);
 
 }  // namespace imitfilm::models::trainer

@@ -49,6 +49,11 @@ if(IMITFILM_HOST_TOOLS AND NOT CMAKE_CROSSCOMPILING AND TARGET imitfilm_imitatio
     SOURCES style_extract_test.cpp
     LIBS imitfilm_imitation_test_fixture imitfilm_models_features)
 
+  # IMT-100..IMT-102: other models than the shipped ones (--models DIR): read, flown, replayed, refused.
+  imitfilm_add_gtest(imitation_model_set_tests
+    SOURCES model_set_test.cpp
+    LIBS imitfilm_imitation_test_fixture imitfilm_models_features)
+
   # IMT-090..IMT-095: demo videos of other frame rates and picture sizes, as the models see them.
   # IMT-096..IMT-098: a detector's boxes for a demo video.
   imitfilm_add_gtest(imitation_demo_video_tests

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# IMT-030..IMT-038: `imitfilm imitate` refuses bad input with a non-zero exit and a message on
+# IMT-030..IMT-038, IMT-103: `imitfilm imitate` refuses bad input with a non-zero exit and a message on
 # stderr that names the problem, and never flies (no flight.log, nothing in --out).
 # Run by ctest as: cli_imitate_bad_input_test.sh <imitfilm binary> <work folder>
 set -u
@@ -75,6 +75,11 @@ expect_fail "bad detections" "bad.det:1: not five numbers" --demo "$WORK/demo.av
 expect_fail "missing detections" "cannot read the detections file" --demo "$WORK/demo.avi" --detections "$WORK/none.det"
 # IMT-037: an unknown source for the demo camera's initial actions.
 expect_fail "unknown demo actions" "wants labels or estimated" --demo "$WORK/demo.json" --demo-motion guessed
+# IMT-103: --models naming a folder without models, or one whose quant.imfb is not a model blob.
+expect_fail "models folder without models" "cannot read the models" --style-file "$WORK/good.style" --models "$WORK/no-models"
+mkdir -p "$WORK/junk-models"
+echo "not a blob" > "$WORK/junk-models/quant.imfb"
+expect_fail "models that are not a blob" "not a usable quantised model blob" --style-file "$WORK/good.style" --models "$WORK/junk-models"
 
 if [ "$failures" -ne 0 ]; then
   echo "$failures bad-input case(s) failed"

@@ -44,6 +44,10 @@ expect 2 "empty file name" "$B/flight.log" --action-override ","
 "$IMITFILM" runtime --ticks 100 --log "$WORK/synthetic.log" >/dev/null 2>&1 \
   || { echo "FAIL: the synthetic runtime did not write a log"; exit 1; }
 expect 2 "applies to flight logs of the film app" "$WORK/synthetic.log" --action-override "$B/scratch_segment0.imfb"
+# IMT-103: --models naming a folder without models is refused before anything is replayed; the
+# proposed flight (the shipped models) replays with no --models.
+expect 2 "cannot read the models" "$WORK/cl/orbiting_0/flight.log" --models "$WORK/none"
+expect 0 "mismatches 0," "$WORK/cl/orbiting_0/flight.log"
 
 [ "$failures" -eq 0 ] || { echo "$failures check(s) failed"; exit 1; }
 echo "all replay --action-override checks passed"

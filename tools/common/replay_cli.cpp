@@ -15,13 +15,17 @@ namespace {
 void hex64(std::uint64_t v, char out[17]) { std::snprintf(out, 17, "%016" PRIx64, v); }
 }  // namespace
 
-int run_replay_command(const char* tool_and_command, int argc, char** argv, const ReplayOption* extra) {
+int run_replay_command(const char* tool_and_command, int argc, char** argv, const ReplayOption* extras, std::size_t n_extras) {
   Args args;
-  const OptionSpec* specs = extra != nullptr ? &extra->spec : nullptr;
-  const std::size_t n_specs = extra != nullptr ? 1 : 0;
+  if (n_extras > kMaxReplayOptions || (n_extras > 0 && extras == nullptr)) {
+    return fail(kExitUsage, tool_and_command, "internal: %zu extra replay options, at most %zu", n_extras, kMaxReplayOptions);
+  }
+  OptionSpec specs[kMaxReplayOptions];
+  for (std::size_t i = 0; i < n_extras; ++i) specs[i] = extras[i].spec;
+  const std::size_t n_specs = n_extras;
   if (!args.parse(argc, argv, 1, specs, n_specs)) return fail(kExitUsage, tool_and_command, "%s", args.error());
   if (args.help()) {
-    print_help(tool_and_command, extra != nullptr ? "LOG [options] [--json]" : "LOG [--json]",
+    print_help(tool_and_command, n_extras > 0 ? "LOG [options] [--json]" : "LOG [--json]",
                "Replays a flight log on virtual time: feeds its inputs and schedule back through the task set it\n"
                "names, compares every output with the logged one, and prints the output digest and deadline\n"
                "misses. Exit status 0 when every output matches, 1 when any differs.",
@@ -60,12 +64,16 @@ int run_replay_command(const char* tool_and_command, int argc, char** argv, cons
                 report.info.app_name);
   }
   char err[256] = {};
-  if (extra != nullptr && !extra->before(args.value(extra->spec.name), report.info.app_name, err, sizeof err)) {
-    return fail(kExitUsage, tool_and_command, "'%s': %s", path, err);
+  for (std::size_t i = 0; i < n_extras; ++i) {
+    if (!extras[i].before(args.value(extras[i].spec.name), report.info.app_name, err, sizeof err)) {
+      char ignored[256] = {};  // what undoing says is not the reason
+      for (std::size_t k = 0; k < i; ++k) extras[k].after(false, ignored, sizeof ignored);  // undo what was set
+      return fail(kExitUsage, tool_and_command, "'%s': %s", path, err);
+    }
   }
   const bool configured =
       app->configure_for_replay(report.config.app_config, report.config.app_config_size, err, sizeof err);
-  if (extra != nullptr) extra->after(configured, err, sizeof err);
+  for (std::size_t i = 0; i < n_extras; ++i) extras[i].after(configured, err, sizeof err);
   if (!configured) return fail(kExitUsage, tool_and_command, "'%s': %s", path, err);
   if (!replayer.run(*app, report)) return fail(kExitUsage, tool_and_command, "%s", report.error);
 

@@ -25,6 +25,7 @@
 #include "sim/closed_loop/sim_detector.hpp"
 #include "sim/flight_controller/sim_fc.hpp"
 #include "sim/render/renderer.hpp"
+#include "tools/imitation/model_set.hpp"
 
 namespace imitfilm::imitation {
 
@@ -273,11 +274,16 @@ FlightResult fly(const FlightSetup& setup) {
     return r;
   }
   app.set_action_override(setup.action_override.empty() ? nullptr : &action_override);
+  app.set_models_override(models_override());  // the models in use (model_set.hpp)
   const fa::FilmAppStatus ast = app.configure(config, devices);
   app.set_action_override(nullptr);
+  app.set_models_override(nullptr);
   if (ast != fa::FilmAppStatus::kOk) {
     r.error = std::string("the film app refused to start: ") + fa::to_string(ast);
     if (ast == fa::FilmAppStatus::kBadConfig) r.error += std::string(" (") + fa::to_string(app.config_status()) + ")";
+    if (ast == fa::FilmAppStatus::kModelsRefused && models_override() != nullptr) {
+      r.error += " (" + models_description() + ": " + models::blob::to_string(app.models_blob_status()) + ")";
+    }
     if (ast == fa::FilmAppStatus::kActionOverrideRefused) {
       r.error += std::string(" (entry ") + std::to_string(app.action_override_entry()) + ": " +
                  fa::to_string(app.action_override_status()) + ", blob: " +

@@ -11,6 +11,7 @@
 
 #include "rt/log_reader.hpp"
 #include "sim/groundtruth/labels_io.hpp"
+#include "tools/imitation/model_set.hpp"
 
 namespace imitfilm::imitation {
 
@@ -97,8 +98,11 @@ bool replay_log(const std::string& path, rt::ReplayReport& report,
     }
     film->set_action_override(&override_view);
   }
+  // The models in use (model_set.hpp): a log flown with other models replays only with them.
+  if (film != nullptr && app == film) film->set_models_override(models_override());
   const bool configured = app->configure_for_replay(report.config.app_config, report.config.app_config_size, err, sizeof err);
   if (with_override) film->set_action_override(nullptr);
+  if (film != nullptr && app == film) film->set_models_override(nullptr);
   if (!configured) {
     std::snprintf(report.error, sizeof report.error, "%s", err);
     return false;
@@ -135,6 +139,7 @@ JobResult run_imitation(const DemoInput& demo, const std::vector<std::uint8_t>& 
   std::vector<std::pair<std::string, std::string>> facts = {
       {"demo", demo.description},
       {"scene seed", std::to_string(o.scene_seed)},
+      {"models", models_description()},
       {"action network", o.action_override.empty()
                              ? std::string("shipped (one-shot, trained on the training set)")
                              : (o.action_label.empty() ? std::string("substitute") : o.action_label) + ", " +

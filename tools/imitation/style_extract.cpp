@@ -11,11 +11,13 @@
 #include "film/style/segmenter.hpp"
 #include "models/features/extract.hpp"
 #include "models/nets/int_networks.hpp"
+#include "models/nets/quant_blob.hpp"
 #include "models/weights/shipped.hpp"
 #include "tools/imitation/demo_camera_motion.hpp"
 #include "tools/imitation/demo_segmentation.hpp"
 #include "tools/imitation/demo_subject_orientation.hpp"
 #include "tools/imitation/framing_cut.hpp"
+#include "tools/imitation/model_set.hpp"
 
 namespace imitfilm::imitation {
 
@@ -38,18 +40,25 @@ void softmax(const float* logits, float* p) {
   for (int k = 0; k < 5; ++k) p[k] /= sum;
 }
 
+// The models in use (model_set.hpp), configured again whenever the choice changes.
 models::nets::IntNetworks& networks(std::uint64_t& digest) {
   static models::nets::QuantModels q;
   static models::nets::IntNetworks nets;
   static bool loaded = false;
+  static std::uint32_t generation = 0;
   static std::uint64_t data_digest = 0;
-  if (!loaded) {
+  const ModelSet& set = models_in_use();
+  if (!loaded || generation != set.generation) {
+    loaded = false;
     models::blob::BlobHeader header;
-    if (models::weights::load_shipped(q, &header) != models::blob::BlobStatus::kOk ||
-        nets.configure(q) != models::nets::IntStatus::kOk) {
-      throw std::runtime_error("the shipped models do not load (rebuild: models/weights)");
+    const models::blob::BlobStatus st = set.quant.empty() ? models::weights::load_shipped(q, &header)
+                                                          : models::nets::read_quant_blob(set.quant.data(), set.quant.size(), q, &header);
+    if (st != models::blob::BlobStatus::kOk || nets.configure(q) != models::nets::IntStatus::kOk) {
+      throw std::runtime_error(set.quant.empty() ? "the shipped models do not load (rebuild: models/weights)"
+                                                 : "the models in " + set.dir + " do not load");
     }
     data_digest = header.data_digest;
+    generation = set.generation;
     loaded = true;
   }
   digest = data_digest;

@@ -1,4 +1,4 @@
-// imitfilm closed-loop [--scenes N] [--styles LIST] [--mixed N] [--seed-offset K] [--out DIR] [--no-baseline] [--demo-motion labels|estimated] [--demo-input labels|video|video+detector] [--json]
+// imitfilm closed-loop [--scenes N] [--styles LIST] [--mixed N] [--seed-offset K] [--out DIR] [--no-baseline] [--demo-motion labels|estimated] [--demo-input labels|video|video+detector] [--models DIR] [--json]
 //
 // The closed-loop evaluation of issue 8, reported like the paper's Tables 4 and 5: for each style,
 // N demos (new seeds) each imitated in a new scene; the fraction of flights whose captured footage
@@ -35,6 +35,7 @@
 #include "tools/imitation/demo_camera_motion.hpp"
 #include "tools/imitation/demo_subject_orientation.hpp"
 #include "tools/imitation/imitation_job.hpp"
+#include "tools/imitation/model_set.hpp"
 #include "tools/imitfilm/apps.hpp"
 #if defined(IMITFILM_HAVE_TRAINER)
 #include "models/trainer/scratch.hpp"
@@ -61,6 +62,7 @@ constexpr cli::OptionSpec kOptions[] = {
      "the demo camera's motion (each segment's initial action) and the subject's orientation from the demo's labels (default) or estimated from its video as for a plain video: labels|estimated"},
     {"demo-input", cli::OptionKind::kValue,
      "what each demo is read from: its labels and exact frames (default: the boxes the models were trained on), or its rendered MJPG video and first box as a plain video (the subject tracked, camera motion and orientation estimated), or that with the simulated detector's boxes once a second (DIR/*/demo.detections): labels|video|video+detector"},
+    {"models", cli::OptionKind::kValue, imitation::kModelsOptionHelp},
 };
 constexpr std::size_t kNumOptions = sizeof kOptions / sizeof kOptions[0];
 
@@ -125,14 +127,27 @@ void fly_baseline(const imitation::DemoInput& demo, const std::string& dir, cons
 #if defined(IMITFILM_HAVE_TRAINER)
   namespace tr = models::trainer;
   try {
+    // The float models of the set in use (tools/imitation/model_set.hpp): their encoders and style
+    // network, which the scratch networks pair with.
     static std::unique_ptr<models::nets::FloatModels> shipped;
     static std::uint64_t shipped_digest = 0;
     static std::string load_error;
-    if (!shipped && load_error.empty()) shipped = tr::load_shipped_float_models(shipped_digest, load_error);
+    static std::string loaded_path = "(none)";
+    const std::string float_path = imitation::float_models_path();
+    if (float_path != loaded_path) {  // the first demo, or another choice of models
+      shipped.reset();
+      load_error.clear();
+      loaded_path = float_path;
+    }
+    if (!shipped && load_error.empty()) {
+      shipped = float_path.empty() ? tr::load_shipped_float_models(shipped_digest, load_error)
+                                   : tr::load_float_models(float_path, shipped_digest, load_error);
+    }
     if (!shipped) throw std::runtime_error(load_error);
     const film::StyleFile& sf = demo.style.file;
     if (shipped_digest != sf.model_digest) {
-      throw std::runtime_error("the shipped float models are not the ones that made the style file (digest differs)");
+      throw std::runtime_error("the float models of " + imitation::models_description() +
+                               " are not the ones that made the style file (digest differs)");
     }
     // The demo's training features (the same extraction as the dataset's: exact frames, ground-truth
     // boxes, the labels' camera actions and orientation, or with --demo-motion estimated those
@@ -297,7 +312,7 @@ int run(int argc, char** argv) {
   cli::Args args;
   if (!args.parse(argc, argv, 1, kOptions, kNumOptions)) return fail(cli::kExitUsage, cmd, "%s", args.error());
   if (args.help()) {
-    cli::print_help(cmd, "[--scenes N] [--styles LIST] [--mixed N] [--seed-offset K] [--out DIR] [--no-baseline] [--baseline-single] [--demo-motion labels|estimated] [--demo-input labels|video|video+detector] [--json]",
+    cli::print_help(cmd, "[--scenes N] [--styles LIST] [--mixed N] [--seed-offset K] [--out DIR] [--no-baseline] [--baseline-single] [--demo-motion labels|estimated] [--demo-input labels|video|video+detector] [--models DIR] [--json]",
                     "Closed-loop evaluation (paper Tables 4 and 5): per style, N demos imitated in new scenes,\n"
                     "judged by the style network and by the simulator's geometric style tests; then mixed demos,\n"
                     "each also flown by the scratch baseline (Huang et al. 2019: action networks trained from\n"
@@ -350,6 +365,8 @@ int run(int argc, char** argv) {
     return fail(cli::kExitUsage, cmd, "--demo-input video estimates the demo's motion: --demo-motion labels does not apply");
   }
   if (from_video) motion = imitation::DemoMotion::kEstimated;  // all a video has (also the baseline's)
+  std::string models_error;
+  if (!imitation::choose_models(args.value("models"), models_error)) return fail(cli::kExitUsage, cmd, "%s", models_error.c_str());
   std::vector<sim::Style> styles;
   const std::string list = args.value_or("styles", "fly-by,fly-through,follow,orbiting,super-dolly");
   for (std::size_t p = 0; p <= list.size();) {
@@ -479,12 +496,13 @@ int run(int argc, char** argv) {
   if (std::FILE* md = std::fopen(md_path.c_str(), "w")) {
     std::fprintf(md, "# Closed-loop imitation (imitfilm closed-loop)\n\n%lld demos per style, each imitated in a new scene; %.0f s wall.\n"
                  "The demo camera's motion (each segment's initial action) and the subject's orientation: %s.\n"
-                 "The demo read from: %s.\n\n",
+                 "The demo read from: %s.\nModels (reading, flying and judging): %s.\n\n",
                  scenes, wall,
                  motion == imitation::DemoMotion::kLabels ? "the labels' truth" : "estimated from the demo video",
                  with_detector ? "its MJPG video, the subject's first box and the simulated detector's boxes once a second (tracked between them)"
                  : from_video  ? "its MJPG video and the subject's first box (tracked)"
-                               : "its labels' boxes and exact frames");
+                               : "its labels' boxes and exact frames",
+                 imitation::models_description().c_str());
     std::fprintf(md, "| style | flights | demo classified | footage classified as the demo's style | geometric judge passes | live self-check agreement |\n|---|---|---|---|---|---|\n");
     for (const sim::Style st : styles) {
       const Agg& a = agg[static_cast<std::size_t>(st)];
@@ -547,6 +565,7 @@ int run(int argc, char** argv) {
     w.field("scenes_per_style", scenes);
     w.field("demo_motion", imitation::to_string(motion));
     w.field("demo_input", demo_input.c_str());
+    w.field("models", imitation::models_in_use().dir.empty() ? "shipped" : imitation::models_in_use().dir.c_str());
     w.key("styles").begin_array();
     for (const sim::Style st : styles) {
       const Agg& a = agg[static_cast<std::size_t>(st)];

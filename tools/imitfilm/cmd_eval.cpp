@@ -38,7 +38,7 @@ IMITFILM_COMMAND("eval", "evaluate the trained models (not in this build)", run)
 #include "models/trainer/rollout.hpp"
 #include "sim/geometry/style.hpp"
 #include "tools/common/command.hpp"
-#include "tools/imitfilm/file_bytes.hpp"
+#include "tools/common/file_bytes.hpp"
 
 namespace {
 

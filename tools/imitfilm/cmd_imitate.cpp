@@ -1,4 +1,4 @@
-// imitfilm imitate (--style-file F | --demo FILE [--box x,y,w,h] [--detections FILE]) --scene-seed N --out DIR [--demo-motion labels|estimated] [--json]
+// imitfilm imitate (--style-file F | --demo FILE [--box x,y,w,h] [--detections FILE]) --scene-seed N --out DIR [--demo-motion labels|estimated] [--models DIR] [--json]
 //
 // One-shot imitation in simulation (issue 8): the demo's style (from a style file, the simulator's
 // labels of a demo, or a demo video with the subject's first box), then the flight core's filming
@@ -17,6 +17,7 @@
 
 #include "tools/common/command.hpp"
 #include "tools/imitation/imitation_job.hpp"
+#include "tools/imitation/model_set.hpp"
 #include "tools/imitfilm/apps.hpp"
 
 namespace {
@@ -37,6 +38,7 @@ constexpr cli::OptionSpec kOptions[] = {
     {"framing-gain", cli::OptionKind::kValue, "share of the framing error corrected per frame, 0..1 (default 0.5)"},
     {"demo-motion", cli::OptionKind::kValue,
      "with a labels file: the demo camera's motion (initial actions) and the subject's orientation from the labels (default) or estimated from the video as for a plain video: labels|estimated"},
+    {"models", cli::OptionKind::kValue, imitation::kModelsOptionHelp},
 };
 constexpr std::size_t kNumOptions = sizeof kOptions / sizeof kOptions[0];
 
@@ -47,7 +49,7 @@ int run(int argc, char** argv) {
   cli::Args args;
   if (!args.parse(argc, argv, 1, kOptions, kNumOptions)) return fail(cli::kExitUsage, cmd, "%s", args.error());
   if (args.help()) {
-    cli::print_help(cmd, "(--style-file F | --demo FILE [--box x,y,w,h] [--detections FILE]) --scene-seed N --out DIR [--demo-motion labels|estimated] [--json]",
+    cli::print_help(cmd, "(--style-file F | --demo FILE [--box x,y,w,h] [--detections FILE]) --scene-seed N --out DIR [--demo-motion labels|estimated] [--models DIR] [--json]",
                     "Flies the simulated drone in a new scene, imitating the demo's style segment by segment, over\n"
                     "the DJI link on a pseudo-terminal, on the flight core's runtime. Writes captured.avi,\n"
                     "side_by_side.avi (with a demo), flight.log, report.html and its plots.",
@@ -80,6 +82,8 @@ int run(int argc, char** argv) {
   if (args.has("demo-motion") && !imitation::parse_demo_motion(args.value("demo-motion"), motion)) {
     return fail(cli::kExitUsage, cmd, "--demo-motion wants labels or estimated, got '%s'", args.value("demo-motion"));
   }
+  std::string models_error;
+  if (!imitation::choose_models(args.value("models"), models_error)) return fail(cli::kExitUsage, cmd, "%s", models_error.c_str());
   tools::register_apps();
   imitation::DemoInput demo;
   std::vector<std::uint8_t> raw;
@@ -119,6 +123,7 @@ int run(int argc, char** argv) {
     w.begin_object();
     w.field("demo", demo.description.c_str());
     w.field("scene_seed", static_cast<long long>(seed));
+    w.field("models", imitation::models_in_use().dir.empty() ? "shipped" : imitation::models_in_use().dir.c_str());
     w.key("segments").begin_array();
     for (const auto& s : r.verdict.segments) {
       w.begin_object();
@@ -166,8 +171,8 @@ int run(int argc, char** argv) {
                   s.captured_style >= 0 ? film::to_string(static_cast<film::Style>(s.captured_style)) : "none", s.agreement,
                   s.live_agreement, s.geometric_pass ? "pass" : "FAIL");
     }
-    std::printf("  replay of %s: %" PRIu64 " outputs, %" PRIu64 " mismatches\n", r.log_path.c_str(), r.replay.outputs,
-                r.replay.mismatches);
+    std::printf("  replay of %s: %" PRIu64 " outputs, %" PRIu64 " mismatches%s\n", r.log_path.c_str(), r.replay.outputs,
+                r.replay.mismatches, imitation::models_in_use().dir.empty() ? "" : " (replay it with the same --models)");
     for (const auto& f : r.files.files) std::printf("  %s\n", f.first.c_str());
   }
   return r.replay_identical ? cli::kExitOk : cli::kExitFailure;

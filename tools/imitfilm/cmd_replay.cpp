@@ -1,4 +1,7 @@
-// imitfilm replay LOG [--action-override FILE[,FILE...]] [--json]
+// imitfilm replay LOG [--action-override FILE[,FILE...]] [--models DIR] [--json]
+//
+// --models: a flight flown with other models than the shipped ones (`--models DIR` of imitate or
+// closed-loop) replays only with them (tools/imitation/model_set.hpp): name the same folder.
 //
 // --action-override: a flight flown with substitute action networks (the scratch baseline of
 // `imitfilm closed-loop`, mixed_K/baseline/) replays only with the same networks, which its log does
@@ -7,6 +10,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <exception>
 #include <string>
 #include <vector>
 
@@ -16,8 +20,9 @@
 #include "tools/common/command.hpp"
 #include "tools/common/replay_cli.hpp"
 #include "tools/imitation/imitation_flight.hpp"
+#include "tools/imitation/model_set.hpp"
 #include "tools/imitfilm/apps.hpp"
-#include "tools/imitfilm/file_bytes.hpp"
+#include "tools/common/file_bytes.hpp"
 
 namespace {
 
@@ -28,12 +33,16 @@ std::vector<std::vector<std::uint8_t>> g_blobs;
 imitfilm::film::app::ActionNetOverride g_override;
 bool g_override_set = false;
 
+// False, with the reason in `err`, when `option` is given for a log of another app than the film app.
+bool of_the_film_app(const char* option, const char* app_name, char* err, std::size_t n) {
+  if (std::strcmp(app_name, imitfilm::film::app::FilmApp::kName) == 0) return true;
+  std::snprintf(err, n, "--%s applies to flight logs of the film app; this log is of '%s'", option, app_name);
+  return false;
+}
+
 bool set_override(const char* value, const char* app_name, char* err, std::size_t n) {
   if (value == nullptr) return true;
-  if (std::strcmp(app_name, imitfilm::film::app::FilmApp::kName) != 0) {
-    std::snprintf(err, n, "--action-override applies to flight logs of the film app; this log is of '%s'", app_name);
-    return false;
-  }
+  if (!of_the_film_app("action-override", app_name, err, n)) return false;
   g_blobs.clear();
   const std::string list = value;
   std::size_t start = 0;
@@ -76,14 +85,52 @@ void clear_override(bool configured, char* err, std::size_t n) {
   }
 }
 
-const imitfilm::cli::ReplayOption kActionOverride{
-    {"action-override", imitfilm::cli::OptionKind::kValue,
-     "FILE[,FILE...]: the substitute action networks the flight flew (closed-loop's scratch_segmentI.imfb)"},
-    set_override, clear_override};
+bool g_models_set = false;
+
+bool set_models(const char* value, const char* app_name, char* err, std::size_t n) {
+  if (value == nullptr) return true;
+  if (!of_the_film_app("models", app_name, err, n)) return false;
+  try {
+    ti::use_models_from(value);
+  } catch (const std::exception& e) {
+    std::snprintf(err, n, "%s", e.what());
+    return false;
+  }
+  ti::film_app().set_models_override(ti::models_override());
+  g_models_set = true;
+  return true;
+}
+
+void clear_models(bool configured, char* err, std::size_t n) {
+  if (!g_models_set) {
+    // A log flown with other models names them only by digest: say how to replay it.
+    if (!configured && std::strstr(err, "model digest differs") != nullptr) {
+      std::snprintf(err, n, "the log was flown with other models than the shipped ones: replay it with --models DIR (the "
+                            "folder its flight was given)");
+    }
+    return;
+  }
+  auto& film = ti::film_app();
+  film.set_models_override(nullptr);
+  g_models_set = false;
+  if (!configured && film.models_blob_status() != imitfilm::models::blob::BlobStatus::kOk) {
+    std::snprintf(err, n, "--models refused: %s", imitfilm::models::blob::to_string(film.models_blob_status()));
+  }
+}
+
+const imitfilm::cli::ReplayOption kReplayOptions[] = {
+    {{"action-override", imitfilm::cli::OptionKind::kValue,
+      "FILE[,FILE...]: the substitute action networks the flight flew (closed-loop's scratch_segmentI.imfb)"},
+     set_override, clear_override},
+    {{"models", imitfilm::cli::OptionKind::kValue,
+      "DIR: the models the flight flew, when not the shipped ones (the folder given to imitate or closed-loop --models)"},
+     set_models, clear_models},
+};
 
 int run(int argc, char** argv) {
   imitfilm::tools::register_apps();
-  return imitfilm::cli::run_replay_command("imitfilm replay", argc, argv, &kActionOverride);
+  return imitfilm::cli::run_replay_command("imitfilm replay", argc, argv, kReplayOptions,
+                                           sizeof kReplayOptions / sizeof kReplayOptions[0]);
 }
 }  // namespace
 

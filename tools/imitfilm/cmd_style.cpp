@@ -1,4 +1,4 @@
-// imitfilm style (--video FILE [--box x,y,w,h] [--detections FILE] | --labels FILE [--demo-motion labels|estimated]) [--out FILE.style] [--json]
+// imitfilm style (--video FILE [--box x,y,w,h] [--detections FILE] | --labels FILE [--demo-motion labels|estimated]) [--out FILE.style] [--models DIR] [--json]
 //
 // Style extraction from one demo video (paper sections 4.1-4.2 and 4.5): per-frame features, 8-frame
 // snippets every 4 frames, the shipped integer autoencoders and style network (the same code the
@@ -20,6 +20,7 @@
 
 #include "film/style/segmenter.hpp"
 #include "tools/common/command.hpp"
+#include "tools/imitation/model_set.hpp"
 #include "tools/imitation/style_extract.hpp"
 
 namespace {
@@ -39,6 +40,7 @@ constexpr cli::OptionSpec kOptions[] = {
     {"paper-rule", cli::OptionKind::kFlag, "segment by the paper's running 0.6 drop rule instead of the best segmentation"},
     {"demo-motion", cli::OptionKind::kValue,
      "with --labels: the camera's motion (each segment's initial action) and the subject's orientation from the labels (default) or estimated from the video as for a plain video: labels|estimated"},
+    {"models", cli::OptionKind::kValue, imitation::kModelsOptionHelp},
 };
 constexpr std::size_t kNumOptions = sizeof kOptions / sizeof kOptions[0];
 
@@ -47,11 +49,12 @@ int run(int argc, char** argv) {
   cli::Args args;
   if (!args.parse(argc, argv, 1, kOptions, kNumOptions)) return fail(cli::kExitUsage, cmd, "%s", args.error());
   if (args.help()) {
-    cli::print_help(cmd, "(--video FILE [--box x,y,w,h] [--detections FILE] | --labels FILE [--demo-motion labels|estimated]) [--out FILE.style] [--json]",
+    cli::print_help(cmd, "(--video FILE [--box x,y,w,h] [--detections FILE] | --labels FILE [--demo-motion labels|estimated]) [--out FILE.style] [--models DIR] [--json]",
                     "Extracts the filming style of a demo video: the per-snippet probability curve of the five\n"
                     "styles, the single-style segments (the best segmentation of the whole demo by the style\n"
                     "network, or with --paper-rule the paper's 0.6 drop rule), and a style file with each\n"
-                    "segment's style feature, using the shipped integer networks.",
+                    "segment's style feature, using the shipped integer networks (or with --models those of a\n"
+                    "training run; a style file made with them flies only with them).",
                     kOptions, kNumOptions);
     return cli::kExitOk;
   }
@@ -74,6 +77,8 @@ int run(int argc, char** argv) {
     return fail(cli::kExitUsage, cmd, "--demo-motion wants labels or estimated, got '%s'", args.value("demo-motion"));
   }
   if (labels == nullptr) motion = imitation::DemoMotion::kEstimated;  // a video has no labels
+  std::string models_error;
+  if (!imitation::choose_models(args.value("models"), models_error)) return fail(cli::kExitUsage, cmd, "%s", models_error.c_str());
   imitation::StyleExtraction ex;
   try {
     const auto segmenter = args.has("paper-rule") ? imitation::Segmenter::kPaperRule : imitation::Segmenter::kChangePoints;
@@ -131,6 +136,7 @@ int run(int argc, char** argv) {
     }
     w.end_array();
     w.field("demo_motion", imitation::to_string(motion));
+    w.field("models", imitation::models_in_use().dir.empty() ? "shipped" : imitation::models_in_use().dir.c_str());
     if (ex.source_width > 0) {  // what was read from the video, before it was taken to 4 fps and 640x480
       w.key("video").begin_object();
       w.field("fps", ex.source_fps);

@@ -43,7 +43,7 @@ IMITFILM_COMMAND("train", "train the style, action and baseline networks (not in
 #include "models/trainer/calibrate.hpp"
 #include "models/trainer/trainer.hpp"
 #include "tools/common/command.hpp"
-#include "tools/imitfilm/file_bytes.hpp"
+#include "tools/common/file_bytes.hpp"
 
 namespace {
 

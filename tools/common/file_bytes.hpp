@@ -1,5 +1,5 @@
 #pragma once
-// A whole file as bytes, for the host commands that read model blobs (eval, replay, train).
+// A whole file as bytes, for the host code that reads model blobs (eval, replay, train, --models).
 
 #include <cstdint>
 #include <cstdio>
