@@ -95,4 +95,27 @@ blob::BlobStatus read_quant_action_blob(const std::uint8_t* data, std::size_t si
   return read_tensors(data, size, m, header, [](QuantModels& q, auto&& f) { for_each_action_tensor(q, f); });
 }
 
+namespace {
+// FNV-1a, 64 bit, over a tensor visitor's names and bytes.
+struct Fnv64 {
+  std::uint64_t h = 14695981039346656037ull;
+  void add(const void* p, std::size_t n) {
+    const auto* b = static_cast<const std::uint8_t*>(p);
+    for (std::size_t i = 0; i < n; ++i) h = (h ^ b[i]) * 1099511628211ull;  // bounded: the tensor's bytes
+  }
+  void operator()(const char* name, QType t, void* data, std::uint32_t d0, std::uint32_t d1) {
+    add(name, std::strlen(name));
+    add(data, static_cast<std::size_t>(d0) * d1 * blob::dtype_size(to_dtype(t)));
+  }
+};
+}  // namespace
+
+std::uint64_t style_models_digest(const QuantModels& m, std::uint64_t data_digest) {
+  QuantModels& q = const_cast<QuantModels&>(m);  // the visitors take a mutable model; this one only reads
+  Fnv64 f;
+  f.add(&data_digest, sizeof data_digest);
+  for_each_style_tensor(q, f);
+  return f.h;
+}
+
 }  // namespace imitfilm::models::nets

@@ -31,4 +31,13 @@ blob::BlobStatus write_quant_action_blob(QuantModels& m, std::uint64_t models_di
 blob::BlobStatus read_quant_action_blob(const std::uint8_t* data, std::size_t size, QuantModels& m,
                                         blob::BlobHeader* header = nullptr);
 
+// Names the networks a style feature v comes from (NETS-031): a 64-bit FNV-1a digest of
+// `data_digest` and of every tensor of the encoders, the style network and its classifier (not the
+// action network's). A style file carries it as its model digest, so a style file is flown only
+// with the very encoders and style network that made it: two model sets trained on the same data
+// with other settings differ here, and a set whose action network alone was retrained
+// (`imitfilm train --actions-from`) does not. Tensor bytes are read in memory order (both targets
+// are little-endian), so x86-64 and aarch64 agree.
+std::uint64_t style_models_digest(const QuantModels& m, std::uint64_t data_digest);
+
 }  // namespace imitfilm::models::nets

@@ -131,9 +131,10 @@ void for_each_action_tensor(QuantModels& m, F&& f) {
   f("q.io", QType::kF32, static_cast<void*>(m.io.data()), static_cast<std::uint32_t>(kIoCount), 1u);
 }
 
-// Calls f(name, QType, void* data, dim0, dim1) for every tensor, always in the same order.
+// The tensors a style feature v comes from: the encoders, the style network and its classifier
+// (the head of the full table below; style_models_digest, NETS-031, reads these).
 template <class F>
-void for_each_tensor(QuantModels& m, F&& f) {
+void for_each_style_tensor(QuantModels& m, F&& f) {
   detail::visit(f, "q.fg_enc", m.fg_enc);
   detail::visit(f, "q.bg_enc", m.bg_enc);
   detail::visit(f, "q.style_fg", m.style_fg);
@@ -141,6 +142,12 @@ void for_each_tensor(QuantModels& m, F&& f) {
   detail::visit(f, "q.att_fg", m.att_fg);
   detail::visit(f, "q.att_bg", m.att_bg);
   detail::visit(f, "q.cls", m.cls);
+}
+
+// Calls f(name, QType, void* data, dim0, dim1) for every tensor, always in the same order.
+template <class F>
+void for_each_tensor(QuantModels& m, F&& f) {
+  for_each_style_tensor(m, f);
   for_each_action_tensor(m, f);
 }
 

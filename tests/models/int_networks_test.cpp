@@ -1,6 +1,7 @@
 // models/nets integer runtime (NETS-020..NETS-024, NETS-030) on synthetic weights: every kernel path
 // gives the same bits, bad parameters are refused, and the int8 networks follow the float reference.
-// NETS-011 / NETS-025: the action network alone (IntActionNet) from an action blob.
+// NETS-011 / NETS-025: the action network alone (IntActionNet) from an action blob. NETS-031: the
+// digest that names the encoders and style network a style file comes from.
 
 #include <gtest/gtest.h>
 
@@ -8,6 +9,7 @@
 #include <cstring>
 #include <memory>
 #include <random>
+#include <type_traits>
 #include <vector>
 
 #include "models/nets/float_models.hpp"
@@ -134,6 +136,36 @@ TEST(ModelsIntNets, BadParametersAndInputsRefused) {  // NETS-023
   std::array<float, kStyleClasses> l{};
   EXPECT_EQ(n->style(fe.data(), fe.data(), 0, v.data(), l.data()), nets::IntStatus::kZeroSteps);
   EXPECT_EQ(n->style(fe.data(), fe.data(), kMaxStyleSteps + 1, v.data(), l.data()), nets::IntStatus::kTooManySteps);
+}
+
+TEST(ModelsIntNets, StyleModelsDigestNamesTheEncodersAndStyleNetworkOnly) {  // NETS-031
+  Fixture fx;
+  nets::QuantModels& q = *fx.q;
+  const std::uint64_t d = nets::style_models_digest(q, 77);
+  EXPECT_EQ(d, nets::style_models_digest(q, 77));
+  EXPECT_NE(d, 77u);
+  EXPECT_NE(d, nets::style_models_digest(q, 78)) << "the training data's digest counts";
+  // The action network does not count: a set whose action network alone was retrained keeps it.
+  q.m1a.w[5] = static_cast<std::int8_t>(q.m1a.w[5] ^ 1);
+  q.m2b.bias[0] += 3;
+  q.io[nets::kIoActionScale] *= 2.0f;
+  EXPECT_EQ(nets::style_models_digest(q, 77), d);
+  // Every part of the encoders, the style network and its classifier does.
+  const auto changes = [&](auto& value, const char* what) {
+    const auto kept = value;
+    value = static_cast<std::remove_reference_t<decltype(value)>>(value + 1);
+    EXPECT_NE(nets::style_models_digest(q, 77), d) << what;
+    value = kept;
+    EXPECT_EQ(nets::style_models_digest(q, 77), d) << what;
+  };
+  changes(q.fg_enc.wx[0], "fg_enc.wx");
+  changes(q.bg_enc.bias[1], "bg_enc.bias");
+  changes(q.style_fg.wh[2], "style_fg.wh");
+  changes(q.style_bg.mx[3], "style_bg.mx");
+  changes(q.att_fg.w[0], "att_fg.w");
+  changes(q.att_bg.meta[0], "att_bg.meta");
+  changes(q.cls.bias[4], "cls.bias");
+  changes(q.cls.w[7], "cls.w");
 }
 
 TEST(ModelsIntNets, ActionNetAloneFromAnActionBlobGivesTheSameBits) {  // NETS-011, NETS-025
