@@ -201,7 +201,10 @@ FilmAppStatus FilmApp::setup(const FilmConfig& config) {
                         : other->blob == nullptr ? models::blob::BlobStatus::kTooSmall
                                                  : models::nets::read_quant_blob(other->blob, other->size, q, &header);
   if (models_blob_status_ != models::blob::BlobStatus::kOk) return FilmAppStatus::kModelsRefused;
-  if (candidate_style.model_digest != header.data_digest) return FilmAppStatus::kStyleMismatch;
+  // The style file must come from these very encoders and style network (NETS-031).
+  if (candidate_style.model_digest != models::nets::style_models_digest(q, header.data_digest)) {
+    return FilmAppStatus::kStyleMismatch;
+  }
   // Substitute action networks, checked before the app's configuration changes (only the override
   // networks themselves are written; a refused configure never flies).
   override_status_ = ActionOverrideStatus::kOk;

@@ -95,8 +95,8 @@ const char* to_string(FilmAppStatus s);
 // action blob (models/nets/quant_blob.hpp, read_quant_action_blob): `count` == 1 serves every segment
 // of the style file, `count` == the style file's segment count gives segment i its own network
 // (a mixed demo's baseline learns each segment from that segment alone). Every blob must name the
-// shipped models (its data_digest, the same check as the style file's model digest) and its layers
-// must pass kernels/qnn; configure() copies what it needs, the bytes need to live only until then.
+// models flown (their training-data digest, its data_digest) and its layers must pass kernels/qnn;
+// configure() copies what it needs, the bytes need to live only until then.
 // Not part of the flight log's config record (an action network is ~41 KB, the record at most
 // 4 KiB): a log flown with one replays only with the same override set (film/app/README.md).
 struct ActionNetOverride {
@@ -118,7 +118,7 @@ const char* to_string(ActionOverrideStatus s);
 // trained variant can be flown and judged in closed loop without building it into the binary
 // (the host tools' --models DIR). The flight binary flies the shipped models only. configure()
 // reads and checks the blob (CRC, version, shapes, kernels/qnn's checks on each layer); the style
-// file must name its models (model digest = its data digest) and substitute action networks
+// file must name its networks (model digest = models/nets style_models_digest) and substitute action networks
 // (ActionNetOverride) must be made for it. The bytes need to live only until configure() returns.
 // Not in the flight log (a blob is ~150 KB, the config record at most 4 KiB): a log flown with
 // other models replays only with them.

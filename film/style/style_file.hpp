@@ -9,7 +9,8 @@
 //   0  u8[8]  magic "IMSTYLE1"
 //   8  u16    format version (kStyleFileVersion)
 //  10  u16    segment count (1..kMaxSegments)
-//  12  u64    model digest (the training-data digest of the blob that computed the features)
+//  12  u64    model digest (models/nets style_models_digest: the encoders and style network that
+//             computed the features, with their training-data digest)
 //  20  per segment (kSegmentBytes = 176): u8 style (0..4), u8 flags (bit 0: initial action known),
 //      u8 reserved[2], f32 start_s, f32 duration_s, f32 probability[5], i8 v[96], f32 framing_s (the
 //      demo's median subject height / image height, 0 when unknown), f32 initial_action[7] (the demo

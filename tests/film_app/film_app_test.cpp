@@ -28,7 +28,8 @@ FilmApp& app() {
   return a;
 }
 
-std::uint64_t shipped_digest() {
+// The shipped blob's training-data digest (what substitute action networks name).
+std::uint64_t shipped_data_digest() {
   static models::nets::QuantModels q;
   static std::uint64_t digest = 0;
   static bool loaded = false;
@@ -40,6 +41,15 @@ std::uint64_t shipped_digest() {
   }
   return digest;
 }
+
+// What a style file made with the shipped networks, or with them under another data digest, names
+// (models/nets style_models_digest, NETS-031).
+std::uint64_t style_digest_of_shipped_networks(std::uint64_t data_digest) {
+  static models::nets::QuantModels q;
+  EXPECT_EQ(models::weights::load_shipped(q, nullptr), models::blob::BlobStatus::kOk);
+  return models::nets::style_models_digest(q, data_digest);
+}
+std::uint64_t shipped_digest() { return style_digest_of_shipped_networks(shipped_data_digest()); }
 
 FilmConfig& valid_config() {
   static FilmConfig c;
@@ -273,10 +283,11 @@ TEST_F(FilmAppTest, FAPP033_ReplayConfigurationRefusesGarbageWithAMessage) {
 // The shipped networks as a blob naming `digest`: their action network alone
 // (write_quant_action_blob, FAPP-034's substitutes) or all of them (write_quant_blob, FAPP-051's
 // other models, as `imitfilm train` writes them); `bad_layer` puts a weight outside [-127, 127].
-std::vector<std::uint8_t> shipped_as_blob(std::uint64_t digest, bool whole, bool bad_layer) {
+std::vector<std::uint8_t> shipped_as_blob(std::uint64_t digest, bool whole, bool bad_layer, bool other_classifier = false) {
   static models::nets::QuantModels q;
   EXPECT_EQ(models::weights::load_shipped(q, nullptr), models::blob::BlobStatus::kOk);
   if (bad_layer) q.m2a.w[3] = -128;
+  if (other_classifier) q.cls.bias[0] += 1000;  // another style network, trained on the same data
   std::vector<std::uint8_t> b(whole ? models::nets::quant_blob_capacity() : models::nets::quant_action_blob_capacity());
   std::size_t n = 0;
   EXPECT_EQ(whole ? models::nets::write_quant_blob(q, digest, 5, b.data(), b.size(), n)
@@ -293,9 +304,9 @@ std::vector<std::uint8_t> models_blob(std::uint64_t digest, bool bad_layer = fal
 }
 
 TEST_F(FilmAppTest, FAPP034_BadActionNetworkOverrideIsRefusedAndSaysWhy) {
-  const std::vector<std::uint8_t> good = action_blob(shipped_digest());
-  const std::vector<std::uint8_t> other = action_blob(shipped_digest() + 1);
-  const std::vector<std::uint8_t> bad_layer = action_blob(shipped_digest(), true);
+  const std::vector<std::uint8_t> good = action_blob(shipped_data_digest());
+  const std::vector<std::uint8_t> other = action_blob(shipped_data_digest() + 1);
+  const std::vector<std::uint8_t> bad_layer = action_blob(shipped_data_digest(), true);
   std::vector<std::uint8_t> damaged = good;
   damaged[damaged.size() / 2] ^= 0x40;
   std::vector<std::uint8_t> garbage(300, 0x5A);
@@ -361,10 +372,11 @@ TEST_F(FilmAppTest, FAPP034_BadActionNetworkOverrideIsRefusedAndSaysWhy) {
 }
 
 TEST_F(FilmAppTest, FAPP051_OtherModelsFlyInPlaceOfTheShippedOnesAndBadOnesAreRefused) {
-  const std::uint64_t other_digest = shipped_digest() ^ 0x5A5A;
+  const std::uint64_t other_digest = shipped_data_digest() ^ 0x5A5A;
   const std::vector<std::uint8_t> other = models_blob(other_digest);
+  const std::uint64_t other_style_digest = style_digest_of_shipped_networks(other_digest);
   static FilmConfig made_for_other;  // large: static
-  ASSERT_TRUE(testing::make_config(made_for_other, other_digest));
+  ASSERT_TRUE(testing::make_config(made_for_other, other_style_digest));
   made_for_other.inject_task = 0xFFFFFFFFu;
   made_for_other.inject_every = 0;
   ModelsOverride m{other.data(), other.size()};
@@ -373,9 +385,9 @@ TEST_F(FilmAppTest, FAPP051_OtherModelsFlyInPlaceOfTheShippedOnesAndBadOnesAreRe
   EXPECT_EQ(app().configure(valid_config(), FilmDevices{}), FilmAppStatus::kStyleMismatch);
   ASSERT_EQ(app().configure(made_for_other, FilmDevices{}), FilmAppStatus::kOk);
   EXPECT_TRUE(app().models_overridden());
-  EXPECT_EQ(app().style().model_digest, other_digest);
+  EXPECT_EQ(app().style().model_digest, other_style_digest);
   // Substitute action networks must be made for the models flown, not the shipped ones.
-  const std::vector<std::uint8_t> shipped_action = action_blob(shipped_digest());
+  const std::vector<std::uint8_t> shipped_action = action_blob(shipped_data_digest());
   const std::vector<std::uint8_t> other_action = action_blob(other_digest);
   ActionNetOverride o;
   o.blob[0] = shipped_action.data();
@@ -415,6 +427,13 @@ TEST_F(FilmAppTest, FAPP051_OtherModelsFlyInPlaceOfTheShippedOnesAndBadOnesAreRe
   refused(nullptr, 0, models::blob::BlobStatus::kTooSmall, "null");
   refused(bad_layer.data(), bad_layer.size(), models::blob::BlobStatus::kOk, "weight -128 (the layer is refused)");
   EXPECT_GT(std::strlen(to_string(FilmAppStatus::kModelsRefused)), 20u);
+  // A set trained on the same data with another style network names the same data digest, but a
+  // style file of the shipped networks does not fly with it (NETS-031).
+  const std::vector<std::uint8_t> same_data = shipped_as_blob(shipped_data_digest(), true, false, true);
+  ModelsOverride sibling{same_data.data(), same_data.size()};
+  app().set_models_override(&sibling);
+  EXPECT_EQ(app().configure(valid_config(), FilmDevices{}), FilmAppStatus::kStyleMismatch);
+  app().set_models_override(nullptr);
   // nullptr flies the shipped models again.
   EXPECT_EQ(app().configure(valid_config(), FilmDevices{}), FilmAppStatus::kOk);
   EXPECT_FALSE(app().models_overridden());

@@ -27,27 +27,38 @@ namespace {
 
 constexpr int kOrbiting = 3;
 
-std::uint64_t shipped_digest() {
+// The shipped blob's training-data digest, and what a style file made with the shipped networks names.
+std::uint64_t shipped_data_digest() {
   static models::nets::QuantModels q;
   models::blob::BlobHeader h;
   EXPECT_EQ(models::weights::load_shipped(q, &h), models::blob::BlobStatus::kOk);
   return h.data_digest;
 }
+std::uint64_t shipped_style_digest() {
+  static models::nets::QuantModels q;
+  models::blob::BlobHeader h;
+  EXPECT_EQ(models::weights::load_shipped(q, &h), models::blob::BlobStatus::kOk);
+  return models::nets::style_models_digest(q, h.data_digest);
+}
 
 // DIR/quant.imfb: the shipped networks, the orbiting logit's bias raised by `orbit_bias` (in the
-// classifier's int32 accumulator units), naming `digest`; `bad_layer` puts a weight outside [-127, 127].
-void write_models(const std::string& dir, std::uint64_t digest, std::int32_t orbit_bias, bool bad_layer = false) {
+// classifier's int32 accumulator units), naming `digest`; `bad_layer` puts a weight outside
+// [-127, 127]. Returns what a style file made with them names (NETS-031).
+std::uint64_t write_models(const std::string& dir, std::uint64_t digest, std::int32_t orbit_bias, bool bad_layer = false) {
   static models::nets::QuantModels q;
-  ASSERT_EQ(models::weights::load_shipped(q, nullptr), models::blob::BlobStatus::kOk);
+  EXPECT_EQ(models::weights::load_shipped(q, nullptr), models::blob::BlobStatus::kOk);
   q.cls.bias[kOrbiting] += orbit_bias;
   if (bad_layer) q.cls.w[0] = -128;
   std::vector<std::uint8_t> b(models::nets::quant_blob_capacity());
   std::size_t n = 0;
-  ASSERT_EQ(models::nets::write_quant_blob(q, digest, 11, b.data(), b.size(), n), models::blob::BlobStatus::kOk);
+  EXPECT_EQ(models::nets::write_quant_blob(q, digest, 11, b.data(), b.size(), n), models::blob::BlobStatus::kOk);
   std::FILE* f = std::fopen((dir + "/quant.imfb").c_str(), "wb");
-  ASSERT_NE(f, nullptr);
-  ASSERT_EQ(std::fwrite(b.data(), 1, n, f), n);
-  std::fclose(f);
+  EXPECT_NE(f, nullptr);
+  if (f != nullptr) {
+    EXPECT_EQ(std::fwrite(b.data(), 1, n, f), n);
+    std::fclose(f);
+  }
+  return models::nets::style_models_digest(q, digest);
 }
 
 class ModelSetTest : public ::testing::Test {
@@ -81,18 +92,20 @@ class ModelSetTest : public ::testing::Test {
 TEST_F(ModelSetTest, IMT100_TheDemoIsReadWithTheModelsInUse) {
   const models::features::ClipFeatures c = demo();
   const StyleExtraction shipped = classify_features(c.fg, c.bg, c.frames, 4.0, true, &c.action);
-  EXPECT_EQ(shipped.file.model_digest, shipped_digest());
+  EXPECT_EQ(shipped.file.model_digest, shipped_style_digest());
   EXPECT_TRUE(models_in_use().dir.empty());
   EXPECT_EQ(models_override(), nullptr);
-  const std::uint64_t other = shipped_digest() ^ 0x77;
-  write_models(dir_, other, 1 << 20);
+  EXPECT_EQ(models_data_digest(), shipped_data_digest());
+  const std::uint64_t other = shipped_data_digest() ^ 0x77;
+  const std::uint64_t other_style = write_models(dir_, other, 1 << 20);
   use_models_from(dir_);
   EXPECT_EQ(models_in_use().dir, dir_);
   EXPECT_EQ(models_in_use().data_digest, other);
+  EXPECT_EQ(models_data_digest(), other);
   ASSERT_NE(models_override(), nullptr);
   EXPECT_NE(models_description().find(dir_), std::string::npos);
   const StyleExtraction theirs = classify_features(c.fg, c.bg, c.frames, 4.0, true, &c.action);
-  EXPECT_EQ(theirs.file.model_digest, other);
+  EXPECT_EQ(theirs.file.model_digest, other_style);
   ASSERT_EQ(theirs.curve.size(), shipped.curve.size());
   for (std::size_t k = 0; k < theirs.curve.size(); ++k) {
     EXPECT_GT(theirs.curve[k][kOrbiting], shipped.curve[k][kOrbiting]) << "snippet " << k << ": not the raised orbiting bias";
@@ -100,12 +113,12 @@ TEST_F(ModelSetTest, IMT100_TheDemoIsReadWithTheModelsInUse) {
   // Back to the shipped models: the very same reading as before.
   use_shipped_models();
   const StyleExtraction again = classify_features(c.fg, c.bg, c.frames, 4.0, true, &c.action);
-  EXPECT_EQ(again.file.model_digest, shipped_digest());
+  EXPECT_EQ(again.file.model_digest, shipped_style_digest());
   for (std::size_t k = 0; k < again.curve.size(); ++k) EXPECT_EQ(again.curve[k], shipped.curve[k]) << k;
 }
 
 TEST_F(ModelSetTest, IMT101_AFlightFliesAndReplaysWithTheModelsItWasGiven) {
-  const std::uint64_t other = shipped_digest() ^ 0x99;
+  const std::uint64_t other = shipped_data_digest() ^ 0x99;
   write_models(dir_, other, 0);  // the shipped networks under another digest: the same flight bits
   const std::vector<std::uint8_t> shipped_style = testing::orbiting_style_file(dir_, 3.0, 8.0);
   use_models_from(dir_);
@@ -136,7 +149,7 @@ TEST_F(ModelSetTest, IMT101_AFlightFliesAndReplaysWithTheModelsItWasGiven) {
 }
 
 TEST_F(ModelSetTest, IMT102_BadFoldersAreRefusedAndChangeNothing) {
-  const std::uint64_t other = shipped_digest() ^ 0x55;
+  const std::uint64_t other = shipped_data_digest() ^ 0x55;
   write_models(dir_, other, 0);
   use_models_from(dir_);
   const std::uint32_t generation = models_in_use().generation;

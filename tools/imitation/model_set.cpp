@@ -7,6 +7,7 @@
 
 #include "models/nets/int_networks.hpp"
 #include "models/nets/quant_blob.hpp"
+#include "models/weights/shipped.hpp"
 #include "tools/common/file_bytes.hpp"
 
 namespace imitfilm::imitation {
@@ -52,6 +53,17 @@ void use_shipped_models() {
 const ModelSet& models_in_use() { return g_models; }
 
 const film::app::ModelsOverride* models_override() { return g_models.quant.empty() ? nullptr : &g_override; }
+
+std::uint64_t models_data_digest() {
+  if (!g_models.quant.empty()) return g_models.data_digest;
+  static std::uint64_t shipped = 0;
+  if (shipped == 0) {
+    auto q = std::make_unique<models::nets::QuantModels>();
+    models::blob::BlobHeader header;
+    if (models::weights::load_shipped(*q, &header) == models::blob::BlobStatus::kOk) shipped = header.data_digest;
+  }
+  return shipped;
+}
 
 std::string float_models_path() { return g_models.dir.empty() ? std::string() : g_models.dir + "/float.imfb"; }
 

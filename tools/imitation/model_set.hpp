@@ -18,7 +18,7 @@ namespace imitfilm::imitation {
 struct ModelSet {
   std::string dir;                  // empty: the shipped models
   std::vector<std::uint8_t> quant;  // DIR/quant.imfb as read (empty: the shipped models)
-  std::uint64_t data_digest = 0;    // the training data's digest the blob names (style files carry it)
+  std::uint64_t data_digest = 0;    // the training data's digest the blob names (0: see models_data_digest)
   std::uint32_t generation = 0;     // changes with every choice, so networks configured earlier reload
 };
 
@@ -35,6 +35,9 @@ const film::app::ModelsOverride* models_override();
 // Where the float models of the set in use are (the scratch baseline trains on their encoders):
 // DIR/float.imfb, or "" for the shipped ones.
 std::string float_models_path();
+// The training data's digest the models in use name (their float.imfb and substitute action
+// networks name the same).
+std::uint64_t models_data_digest();
 // "the shipped models" or "the models in DIR" (reports, errors).
 std::string models_description();
 

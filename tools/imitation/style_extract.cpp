@@ -46,7 +46,7 @@ models::nets::IntNetworks& networks(std::uint64_t& digest) {
   static models::nets::IntNetworks nets;
   static bool loaded = false;
   static std::uint32_t generation = 0;
-  static std::uint64_t data_digest = 0;
+  static std::uint64_t style_digest = 0;
   const ModelSet& set = models_in_use();
   if (!loaded || generation != set.generation) {
     loaded = false;
@@ -57,11 +57,11 @@ models::nets::IntNetworks& networks(std::uint64_t& digest) {
       throw std::runtime_error(set.quant.empty() ? "the shipped models do not load (rebuild: models/weights)"
                                                  : "the models in " + set.dir + " do not load");
     }
-    data_digest = header.data_digest;
+    style_digest = models::nets::style_models_digest(q, header.data_digest);  // what the style file names
     generation = set.generation;
     loaded = true;
   }
-  digest = data_digest;
+  digest = style_digest;
   return nets;
 }
 }  // namespace

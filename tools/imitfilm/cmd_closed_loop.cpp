@@ -145,9 +145,9 @@ void fly_baseline(const imitation::DemoInput& demo, const std::string& dir, cons
     }
     if (!shipped) throw std::runtime_error(load_error);
     const film::StyleFile& sf = demo.style.file;
-    if (shipped_digest != sf.model_digest) {
+    if (shipped_digest != imitation::models_data_digest()) {
       throw std::runtime_error("the float models of " + imitation::models_description() +
-                               " are not the ones that made the style file (digest differs)");
+                               " were trained on other data than its quantised ones (digest differs)");
     }
     // The demo's training features (the same extraction as the dataset's: exact frames, ground-truth
     // boxes, the labels' camera actions and orientation, or with --demo-motion estimated those
