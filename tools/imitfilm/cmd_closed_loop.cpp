@@ -662,7 +662,8 @@ int run(int argc, char** argv) {
     w.end_object();
     w.finish();
   } else {
-    std::printf("closed loop, %lld demos per style (%.0f s):\n", scenes, wall);
+    std::printf("closed loop, %lld demos per style (%.0f s)%s%s:\n", scenes, wall,
+                imitation::models_in_use().dir.empty() ? "" : ", ", imitation::models_in_use().dir.empty() ? "" : imitation::models_description().c_str());
     std::printf("  %-12s %7s %9s %11s %10s %6s\n", "style", "flights", "demo ok", "classified", "geometric", "live");
     for (const sim::Style st : styles) {
       const Agg& a = agg[static_cast<std::size_t>(st)];

@@ -155,7 +155,8 @@ int run(int argc, char** argv) {
                   ex.source_fps > 0 ? ex.source_fps : 4.0, ex.source_width, ex.source_height);
     }
     if (ex.detections_used >= 0) std::printf("detections: on %d of the %d frames\n", ex.detections_used, ex.frames);
-    std::printf("%d frames, %zu snippets, %zu segment(s):\n", ex.frames, n_snippets, sf.n_segments);
+    std::printf("%d frames, %zu snippets, %zu segment(s)%s%s:\n", ex.frames, n_snippets, sf.n_segments,
+                imitation::models_in_use().dir.empty() ? "" : ", read with ", imitation::models_in_use().dir.empty() ? "" : imitation::models_description().c_str());
     for (std::size_t i = 0; i < sf.n_segments; ++i) {
       const film::StyleSegment& s = sf.segments[i];
       std::printf("  %6.2f s  +%6.2f s  %-12s p=%.3f\n", static_cast<double>(s.start_s), static_cast<double>(s.duration_s),
