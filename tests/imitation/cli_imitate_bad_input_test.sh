@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# IMT-030..IMT-038, IMT-103: `imitfilm imitate` refuses bad input with a non-zero exit and a message on
+# IMT-030..IMT-038, IMT-103, IMT-104: `imitfilm imitate` refuses bad input with a non-zero exit and a message on
 # stderr that names the problem, and never flies (no flight.log, nothing in --out).
 # Run by ctest as: cli_imitate_bad_input_test.sh <imitfilm binary> <work folder>
 set -u
@@ -80,6 +80,9 @@ expect_fail "models folder without models" "cannot read the models" --style-file
 mkdir -p "$WORK/junk-models"
 echo "not a blob" > "$WORK/junk-models/quant.imfb"
 expect_fail "models that are not a blob" "not a usable quantised model blob" --style-file "$WORK/good.style" --models "$WORK/junk-models"
+# IMT-104: a cut penalty or least p that is not a number in range.
+expect_fail "cut penalty not a number" "--cut-penalty wants a number in 0..1000" --demo "$WORK/demo.json" --cut-penalty lots
+expect_fail "least p out of range" "--least-p wants a number in 0..1" --demo "$WORK/demo.json" --least-p 1.5
 
 if [ "$failures" -ne 0 ]; then
   echo "$failures bad-input case(s) failed"

@@ -1,6 +1,7 @@
 // IMT-061: a mixed demo's later segment starts from its own shot, not from the hand-over from the
 // shot before: its initial action and start viewpoint are read from the snippet 16 frames (4 s) after
-// its first (tools/imitation/style_extract.cpp, kLaterSegmentShotDelayFrames).
+// its first (tools/imitation/style_extract.cpp, kLaterSegmentShotDelayFrames). IMT-104: the
+// segmentation in use (--cut-penalty, --least-p).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -29,10 +30,10 @@ double mean_orientation(const models::features::ClipFeatures& c, std::size_t fir
   return os * os + oc * oc > 1e-12 ? std::atan2(os, oc) : std::nan("");
 }
 
-TEST(StyleExtract, IMT061_LaterSegmentsStartFromTheNewShotsAction) {
-  const std::string dir = testing::make_temp_dir("style_extract");
-  ASSERT_FALSE(dir.empty());
-  sim::ClipSpec spec;  // no style: mixed; the closed loop's first mixed demo (fly-by, then orbiting)
+// The closed loop's first mixed demo (seed 500, 36 s: fly-by, then orbiting), rendered into `dir`
+// with exact frames; its features.
+models::features::ClipFeatures closed_loop_mixed_demo(const std::string& dir) {
+  sim::ClipSpec spec;  // no style: mixed
   spec.seed = 500;
   spec.duration_s = 36.0;
   const std::string video = dir + "/demo.avi";
@@ -40,7 +41,13 @@ TEST(StyleExtract, IMT061_LaterSegmentsStartFromTheNewShotsAction) {
   options.luma = sim::LumaFormat::kY8;
   sim::Clip clip(spec);
   sim::write_clip(clip, video, options);
-  const models::features::ClipFeatures c = models::features::extract_clip(sim::clip_files_for(video, sim::LumaFormat::kY8).labels);
+  return models::features::extract_clip(sim::clip_files_for(video, sim::LumaFormat::kY8).labels);
+}
+
+TEST(StyleExtract, IMT061_LaterSegmentsStartFromTheNewShotsAction) {
+  const std::string dir = testing::make_temp_dir("style_extract");
+  ASSERT_FALSE(dir.empty());
+  const models::features::ClipFeatures c = closed_loop_mixed_demo(dir);
   const StyleExtraction ex = classify_features(c.fg, c.bg, c.frames, 4.0, true, &c.action);
   const film::StyleFile& f = ex.file;
   ASSERT_GE(f.n_segments, 2u) << "the demo is read as one style; the test needs a cut";
@@ -72,6 +79,34 @@ TEST(StyleExtract, IMT061_LaterSegmentsStartFromTheNewShotsAction) {
     EXPECT_NEAR(std::atan2(f.segments[i].start_orient[0], f.segments[i].start_orient[1]), shot_angle, 1e-4) << i;
     EXPECT_GT(std::fabs(std::remainder(shot_angle - hand_over_angle, 2.0 * M_PI)), 0.02) << "segment " << i;
   }
+  testing::remove_tree(dir);
+}
+
+// IMT-104: the segmentation in use (--cut-penalty, --least-p): a penalty no cut can pay leaves the
+// mixed demo whole, the shipped one cuts it; bad values are refused and change nothing.
+TEST(StyleExtract, IMT104_TheCutPenaltyInUseDecidesTheCuts) {
+  const std::string dir = testing::make_temp_dir("segmentation_choice");
+  ASSERT_FALSE(dir.empty());
+  const models::features::ClipFeatures c = closed_loop_mixed_demo(dir);
+  const ChangePointParams shipped = segmentation_in_use();
+  EXPECT_EQ(shipped.cut_penalty, ChangePointParams{}.cut_penalty);
+  EXPECT_GE(classify_features(c.fg, c.bg, c.frames, 4.0, true, &c.action).file.n_segments, 2u);
+  std::string error;
+  ASSERT_TRUE(choose_segmentation("1000", nullptr, error)) << error;
+  EXPECT_EQ(segmentation_in_use().cut_penalty, 1000.0);
+  EXPECT_EQ(segmentation_in_use().min_probability, shipped.min_probability);
+  EXPECT_EQ(classify_features(c.fg, c.bg, c.frames, 4.0, true, &c.action).file.n_segments, 1u);
+  for (const char* bad : {"x", "-1", "1001", "3 ", "", "nan"}) {
+    EXPECT_FALSE(choose_segmentation(bad, nullptr, error)) << bad;
+    EXPECT_NE(error.find("--cut-penalty"), std::string::npos) << error;
+  }
+  EXPECT_FALSE(choose_segmentation(nullptr, "1.5", error));
+  EXPECT_NE(error.find("--least-p"), std::string::npos) << error;
+  EXPECT_EQ(segmentation_in_use().cut_penalty, 1000.0) << "a refused value changed the choice";
+  ASSERT_TRUE(choose_segmentation(nullptr, "0.7", error)) << error;
+  EXPECT_EQ(segmentation_in_use().min_probability, 0.7);
+  use_segmentation(shipped);  // later tests in this binary cut with the shipped values
+  EXPECT_GE(classify_features(c.fg, c.bg, c.frames, 4.0, true, &c.action).file.n_segments, 2u);
   testing::remove_tree(dir);
 }
 

@@ -4,6 +4,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <stdexcept>
 
@@ -64,7 +65,36 @@ models::nets::IntNetworks& networks(std::uint64_t& digest) {
   digest = style_digest;
   return nets;
 }
+ChangePointParams g_segmentation;
+
+// A number in [lo, hi], the whole text; false for anything else.
+bool parse_in_range(const char* text, double lo, double hi, double& out) {
+  if (text == nullptr || *text == '\0') return false;
+  char* end = nullptr;
+  errno = 0;
+  const double v = std::strtod(text, &end);
+  if (errno != 0 || end == text || *end != '\0' || !(v >= lo && v <= hi)) return false;
+  out = v;
+  return true;
+}
 }  // namespace
+
+void use_segmentation(const ChangePointParams& params) { g_segmentation = params; }
+const ChangePointParams& segmentation_in_use() { return g_segmentation; }
+
+bool choose_segmentation(const char* cut_penalty, const char* least_p, std::string& error) {
+  ChangePointParams p = g_segmentation;
+  if (cut_penalty != nullptr && !parse_in_range(cut_penalty, 0.0, 1000.0, p.cut_penalty)) {
+    error = std::string("--cut-penalty wants a number in 0..1000, got '") + cut_penalty + "'";
+    return false;
+  }
+  if (least_p != nullptr && !parse_in_range(least_p, 0.0, 1.0, p.min_probability)) {
+    error = std::string("--least-p wants a number in 0..1, got '") + least_p + "'";
+    return false;
+  }
+  g_segmentation = p;
+  return true;
+}
 
 StyleExtraction classify_features(const std::vector<float>& fg, const std::vector<float>& bg, int frames, double fps,
                                   bool segment, const std::vector<float>* action, Segmenter segmenter) {
@@ -114,7 +144,7 @@ StyleExtraction classify_features(const std::vector<float>& fg, const std::vecto
     std::vector<std::size_t> snippet_starts(n);
     for (std::size_t i = 0; i < n; ++i) snippet_starts[i] = i * kStride;
     const std::vector<double> framing = framing_change_scores(fg, static_cast<std::size_t>(frames), snippet_starts);
-    const DemoSegmentation ds = segment_by_change_points(table, {}, &framing);
+    const DemoSegmentation ds = segment_by_change_points(table, segmentation_in_use(), &framing);
     starts = ds.starts;
     // Then each cut to the frame where the framing changes (framing_cut.hpp), never closer than a
     // snippet to the cut before it or to the next one; the segment's network verdict and style

@@ -11,9 +11,25 @@
 
 #include "film/style/style_file.hpp"
 #include "tools/imitation/demo_detections.hpp"
+#include "tools/imitation/demo_segmentation.hpp"
 #include "tools/imitation/demo_video.hpp"
 
 namespace imitfilm::imitation {
+
+// How demos are cut into segments (demo_segmentation.hpp's ChangePointParams): the shipped values,
+// or `--cut-penalty` / `--least-p` of imitfilm style, imitate and closed-loop, so the trade-off
+// between cutting single-style demos and finding mixed boundaries can be explored with any model
+// set (model_set.hpp) without a build. One choice per process, made before the first demo is read.
+void use_segmentation(const ChangePointParams& params);
+const ChangePointParams& segmentation_in_use();
+// The command-line form: either may be nullptr (that value stays the shipped one); false, with
+// `error` saying what is wrong, for a value that is not a number in range (penalty 0..1000, least
+// p 0..1), and nothing changes.
+bool choose_segmentation(const char* cut_penalty, const char* least_p, std::string& error);
+inline constexpr const char* kCutPenaltyHelp =
+    "the log-probability a cut in a demo must gain, 0..1000 (default 3; higher cuts single-style demos less and finds fewer mixed boundaries)";
+inline constexpr const char* kLeastPHelp =
+    "the least probability each segment of a cut demo must have under its style, 0..1 (default 0.6; 0: off)";
 
 struct StyleExtraction {
   int frames = 0;

@@ -1,4 +1,4 @@
-// imitfilm closed-loop [--scenes N] [--styles LIST] [--mixed N] [--seed-offset K] [--out DIR] [--no-baseline] [--demo-motion labels|estimated] [--demo-input labels|video|video+detector] [--models DIR] [--json]
+// imitfilm closed-loop [--scenes N] [--styles LIST] [--mixed N] [--seed-offset K] [--out DIR] [--no-baseline] [--demo-motion labels|estimated] [--demo-input labels|video|video+detector] [--models DIR] [--cut-penalty X] [--least-p P] [--json]
 //
 // The closed-loop evaluation of issue 8, reported like the paper's Tables 4 and 5: for each style,
 // N demos (new seeds) each imitated in a new scene; the fraction of flights whose captured footage
@@ -63,6 +63,8 @@ constexpr cli::OptionSpec kOptions[] = {
     {"demo-input", cli::OptionKind::kValue,
      "what each demo is read from: its labels and exact frames (default: the boxes the models were trained on), or its rendered MJPG video and first box as a plain video (the subject tracked, camera motion and orientation estimated), or that with the simulated detector's boxes once a second (DIR/*/demo.detections): labels|video|video+detector"},
     {"models", cli::OptionKind::kValue, imitation::kModelsOptionHelp},
+    {"cut-penalty", cli::OptionKind::kValue, imitation::kCutPenaltyHelp},
+    {"least-p", cli::OptionKind::kValue, imitation::kLeastPHelp},
 };
 constexpr std::size_t kNumOptions = sizeof kOptions / sizeof kOptions[0];
 
@@ -312,7 +314,7 @@ int run(int argc, char** argv) {
   cli::Args args;
   if (!args.parse(argc, argv, 1, kOptions, kNumOptions)) return fail(cli::kExitUsage, cmd, "%s", args.error());
   if (args.help()) {
-    cli::print_help(cmd, "[--scenes N] [--styles LIST] [--mixed N] [--seed-offset K] [--out DIR] [--no-baseline] [--baseline-single] [--demo-motion labels|estimated] [--demo-input labels|video|video+detector] [--models DIR] [--json]",
+    cli::print_help(cmd, "[--scenes N] [--styles LIST] [--mixed N] [--seed-offset K] [--out DIR] [--no-baseline] [--baseline-single] [--demo-motion labels|estimated] [--demo-input labels|video|video+detector] [--models DIR] [--cut-penalty X] [--least-p P] [--json]",
                     "Closed-loop evaluation (paper Tables 4 and 5): per style, N demos imitated in new scenes,\n"
                     "judged by the style network and by the simulator's geometric style tests; then mixed demos,\n"
                     "each also flown by the scratch baseline (Huang et al. 2019: action networks trained from\n"
@@ -367,6 +369,9 @@ int run(int argc, char** argv) {
   if (from_video) motion = imitation::DemoMotion::kEstimated;  // all a video has (also the baseline's)
   std::string models_error;
   if (!imitation::choose_models(args.value("models"), models_error)) return fail(cli::kExitUsage, cmd, "%s", models_error.c_str());
+  if (!imitation::choose_segmentation(args.value("cut-penalty"), args.value("least-p"), models_error)) {
+    return fail(cli::kExitUsage, cmd, "%s", models_error.c_str());
+  }
   std::vector<sim::Style> styles;
   const std::string list = args.value_or("styles", "fly-by,fly-through,follow,orbiting,super-dolly");
   for (std::size_t p = 0; p <= list.size();) {
@@ -496,13 +501,14 @@ int run(int argc, char** argv) {
   if (std::FILE* md = std::fopen(md_path.c_str(), "w")) {
     std::fprintf(md, "# Closed-loop imitation (imitfilm closed-loop)\n\n%lld demos per style, each imitated in a new scene; %.0f s wall.\n"
                  "The demo camera's motion (each segment's initial action) and the subject's orientation: %s.\n"
-                 "The demo read from: %s.\nModels (reading, flying and judging): %s.\n\n",
+                 "The demo read from: %s.\nModels (reading, flying and judging): %s; demos cut with penalty %g, least p %g.\n\n",
                  scenes, wall,
                  motion == imitation::DemoMotion::kLabels ? "the labels' truth" : "estimated from the demo video",
                  with_detector ? "its MJPG video, the subject's first box and the simulated detector's boxes once a second (tracked between them)"
                  : from_video  ? "its MJPG video and the subject's first box (tracked)"
                                : "its labels' boxes and exact frames",
-                 imitation::models_description().c_str());
+                 imitation::models_description().c_str(), imitation::segmentation_in_use().cut_penalty,
+                 imitation::segmentation_in_use().min_probability);
     std::fprintf(md, "| style | flights | demo classified | footage classified as the demo's style | geometric judge passes | live self-check agreement |\n|---|---|---|---|---|---|\n");
     for (const sim::Style st : styles) {
       const Agg& a = agg[static_cast<std::size_t>(st)];
@@ -566,6 +572,8 @@ int run(int argc, char** argv) {
     w.field("demo_motion", imitation::to_string(motion));
     w.field("demo_input", demo_input.c_str());
     w.field("models", imitation::models_in_use().dir.empty() ? "shipped" : imitation::models_in_use().dir.c_str());
+    w.field("cut_penalty", imitation::segmentation_in_use().cut_penalty);
+    w.field("least_p", imitation::segmentation_in_use().min_probability);
     w.key("styles").begin_array();
     for (const sim::Style st : styles) {
       const Agg& a = agg[static_cast<std::size_t>(st)];

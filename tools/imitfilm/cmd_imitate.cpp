@@ -1,4 +1,4 @@
-// imitfilm imitate (--style-file F | --demo FILE [--box x,y,w,h] [--detections FILE]) --scene-seed N --out DIR [--demo-motion labels|estimated] [--models DIR] [--json]
+// imitfilm imitate (--style-file F | --demo FILE [--box x,y,w,h] [--detections FILE]) --scene-seed N --out DIR [--demo-motion labels|estimated] [--models DIR] [--cut-penalty X] [--least-p P] [--json]
 //
 // One-shot imitation in simulation (issue 8): the demo's style (from a style file, the simulator's
 // labels of a demo, or a demo video with the subject's first box), then the flight core's filming
@@ -39,6 +39,8 @@ constexpr cli::OptionSpec kOptions[] = {
     {"demo-motion", cli::OptionKind::kValue,
      "with a labels file: the demo camera's motion (initial actions) and the subject's orientation from the labels (default) or estimated from the video as for a plain video: labels|estimated"},
     {"models", cli::OptionKind::kValue, imitation::kModelsOptionHelp},
+    {"cut-penalty", cli::OptionKind::kValue, imitation::kCutPenaltyHelp},
+    {"least-p", cli::OptionKind::kValue, imitation::kLeastPHelp},
 };
 constexpr std::size_t kNumOptions = sizeof kOptions / sizeof kOptions[0];
 
@@ -49,7 +51,7 @@ int run(int argc, char** argv) {
   cli::Args args;
   if (!args.parse(argc, argv, 1, kOptions, kNumOptions)) return fail(cli::kExitUsage, cmd, "%s", args.error());
   if (args.help()) {
-    cli::print_help(cmd, "(--style-file F | --demo FILE [--box x,y,w,h] [--detections FILE]) --scene-seed N --out DIR [--demo-motion labels|estimated] [--models DIR] [--json]",
+    cli::print_help(cmd, "(--style-file F | --demo FILE [--box x,y,w,h] [--detections FILE]) --scene-seed N --out DIR [--demo-motion labels|estimated] [--models DIR] [--cut-penalty X] [--least-p P] [--json]",
                     "Flies the simulated drone in a new scene, imitating the demo's style segment by segment, over\n"
                     "the DJI link on a pseudo-terminal, on the flight core's runtime. Writes captured.avi,\n"
                     "side_by_side.avi (with a demo), flight.log, report.html and its plots.",
@@ -84,6 +86,9 @@ int run(int argc, char** argv) {
   }
   std::string models_error;
   if (!imitation::choose_models(args.value("models"), models_error)) return fail(cli::kExitUsage, cmd, "%s", models_error.c_str());
+  if (!imitation::choose_segmentation(args.value("cut-penalty"), args.value("least-p"), models_error)) {
+    return fail(cli::kExitUsage, cmd, "%s", models_error.c_str());
+  }
   tools::register_apps();
   imitation::DemoInput demo;
   std::vector<std::uint8_t> raw;

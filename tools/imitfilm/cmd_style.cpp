@@ -1,4 +1,4 @@
-// imitfilm style (--video FILE [--box x,y,w,h] [--detections FILE] | --labels FILE [--demo-motion labels|estimated]) [--out FILE.style] [--models DIR] [--json]
+// imitfilm style (--video FILE [--box x,y,w,h] [--detections FILE] | --labels FILE [--demo-motion labels|estimated]) [--out FILE.style] [--models DIR] [--cut-penalty X] [--least-p P] [--json]
 //
 // Style extraction from one demo video (paper sections 4.1-4.2 and 4.5): per-frame features, 8-frame
 // snippets every 4 frames, the shipped integer autoencoders and style network (the same code the
@@ -41,6 +41,8 @@ constexpr cli::OptionSpec kOptions[] = {
     {"demo-motion", cli::OptionKind::kValue,
      "with --labels: the camera's motion (each segment's initial action) and the subject's orientation from the labels (default) or estimated from the video as for a plain video: labels|estimated"},
     {"models", cli::OptionKind::kValue, imitation::kModelsOptionHelp},
+    {"cut-penalty", cli::OptionKind::kValue, imitation::kCutPenaltyHelp},
+    {"least-p", cli::OptionKind::kValue, imitation::kLeastPHelp},
 };
 constexpr std::size_t kNumOptions = sizeof kOptions / sizeof kOptions[0];
 
@@ -49,7 +51,7 @@ int run(int argc, char** argv) {
   cli::Args args;
   if (!args.parse(argc, argv, 1, kOptions, kNumOptions)) return fail(cli::kExitUsage, cmd, "%s", args.error());
   if (args.help()) {
-    cli::print_help(cmd, "(--video FILE [--box x,y,w,h] [--detections FILE] | --labels FILE [--demo-motion labels|estimated]) [--out FILE.style] [--models DIR] [--json]",
+    cli::print_help(cmd, "(--video FILE [--box x,y,w,h] [--detections FILE] | --labels FILE [--demo-motion labels|estimated]) [--out FILE.style] [--models DIR] [--cut-penalty X] [--least-p P] [--json]",
                     "Extracts the filming style of a demo video: the per-snippet probability curve of the five\n"
                     "styles, the single-style segments (the best segmentation of the whole demo by the style\n"
                     "network, or with --paper-rule the paper's 0.6 drop rule), and a style file with each\n"
@@ -79,6 +81,9 @@ int run(int argc, char** argv) {
   if (labels == nullptr) motion = imitation::DemoMotion::kEstimated;  // a video has no labels
   std::string models_error;
   if (!imitation::choose_models(args.value("models"), models_error)) return fail(cli::kExitUsage, cmd, "%s", models_error.c_str());
+  if (!imitation::choose_segmentation(args.value("cut-penalty"), args.value("least-p"), models_error)) {
+    return fail(cli::kExitUsage, cmd, "%s", models_error.c_str());
+  }
   imitation::StyleExtraction ex;
   try {
     const auto segmenter = args.has("paper-rule") ? imitation::Segmenter::kPaperRule : imitation::Segmenter::kChangePoints;
@@ -137,6 +142,8 @@ int run(int argc, char** argv) {
     w.end_array();
     w.field("demo_motion", imitation::to_string(motion));
     w.field("models", imitation::models_in_use().dir.empty() ? "shipped" : imitation::models_in_use().dir.c_str());
+    w.field("cut_penalty", imitation::segmentation_in_use().cut_penalty);
+    w.field("least_p", imitation::segmentation_in_use().min_probability);
     if (ex.source_width > 0) {  // what was read from the video, before it was taken to 4 fps and 640x480
       w.key("video").begin_object();
       w.field("fps", ex.source_fps);
