@@ -81,7 +81,8 @@ mkdir -p "$WORK/junk-models"
 echo "not a blob" > "$WORK/junk-models/quant.imfb"
 expect_fail "models that are not a blob" "not a usable quantised model blob" --style-file "$WORK/good.style" --models "$WORK/junk-models"
 # IMT-104: a cut penalty or least p that is not a number in range.
-expect_fail "cut penalty not a number" "--cut-penalty wants a number in 0..1000" --demo "$WORK/demo.json" --cut-penalty lots
+expect_fail "cut penalty not a number" "--cut-penalty' wants a finite number" --demo "$WORK/demo.json" --cut-penalty lots
+expect_fail "cut penalty out of range" "--cut-penalty wants a number in 0..1000" --demo "$WORK/demo.json" --cut-penalty 2000
 expect_fail "least p out of range" "--least-p wants a number in 0..1" --demo "$WORK/demo.json" --least-p 1.5
 
 if [ "$failures" -ne 0 ]; then

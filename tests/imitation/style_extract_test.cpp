@@ -92,18 +92,21 @@ TEST(StyleExtract, IMT104_TheCutPenaltyInUseDecidesTheCuts) {
   EXPECT_EQ(shipped.cut_penalty, ChangePointParams{}.cut_penalty);
   EXPECT_GE(classify_features(c.fg, c.bg, c.frames, 4.0, true, &c.action).file.n_segments, 2u);
   std::string error;
-  ASSERT_TRUE(choose_segmentation("1000", nullptr, error)) << error;
+  ASSERT_TRUE(choose_segmentation(1000.0, shipped.min_probability, error)) << error;
   EXPECT_EQ(segmentation_in_use().cut_penalty, 1000.0);
   EXPECT_EQ(segmentation_in_use().min_probability, shipped.min_probability);
   EXPECT_EQ(classify_features(c.fg, c.bg, c.frames, 4.0, true, &c.action).file.n_segments, 1u);
-  for (const char* bad : {"x", "-1", "1001", "3 ", "", "nan"}) {
-    EXPECT_FALSE(choose_segmentation(bad, nullptr, error)) << bad;
+  for (const double bad : {-1.0, 1000.5, std::nan("")}) {
+    EXPECT_FALSE(choose_segmentation(bad, 0.6, error)) << bad;
     EXPECT_NE(error.find("--cut-penalty"), std::string::npos) << error;
   }
-  EXPECT_FALSE(choose_segmentation(nullptr, "1.5", error));
-  EXPECT_NE(error.find("--least-p"), std::string::npos) << error;
+  for (const double bad : {-0.1, 1.5, std::nan("")}) {
+    EXPECT_FALSE(choose_segmentation(3.0, bad, error)) << bad;
+    EXPECT_NE(error.find("--least-p"), std::string::npos) << error;
+  }
   EXPECT_EQ(segmentation_in_use().cut_penalty, 1000.0) << "a refused value changed the choice";
-  ASSERT_TRUE(choose_segmentation(nullptr, "0.7", error)) << error;
+  EXPECT_EQ(segmentation_in_use().min_probability, shipped.min_probability);
+  ASSERT_TRUE(choose_segmentation(1000.0, 0.7, error)) << error;
   EXPECT_EQ(segmentation_in_use().min_probability, 0.7);
   use_segmentation(shipped);  // later tests in this binary cut with the shipped values
   EXPECT_GE(classify_features(c.fg, c.bg, c.frames, 4.0, true, &c.action).file.n_segments, 2u);

@@ -4,7 +4,6 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <cstring>
 #include <stdexcept>
 
@@ -66,33 +65,25 @@ models::nets::IntNetworks& networks(std::uint64_t& digest) {
   return nets;
 }
 ChangePointParams g_segmentation;
-
-// A number in [lo, hi], the whole text; false for anything else.
-bool parse_in_range(const char* text, double lo, double hi, double& out) {
-  if (text == nullptr || *text == '\0') return false;
-  char* end = nullptr;
-  errno = 0;
-  const double v = std::strtod(text, &end);
-  if (errno != 0 || end == text || *end != '\0' || !(v >= lo && v <= hi)) return false;
-  out = v;
-  return true;
-}
 }  // namespace
 
 void use_segmentation(const ChangePointParams& params) { g_segmentation = params; }
 const ChangePointParams& segmentation_in_use() { return g_segmentation; }
 
-bool choose_segmentation(const char* cut_penalty, const char* least_p, std::string& error) {
-  ChangePointParams p = g_segmentation;
-  if (cut_penalty != nullptr && !parse_in_range(cut_penalty, 0.0, 1000.0, p.cut_penalty)) {
-    error = std::string("--cut-penalty wants a number in 0..1000, got '") + cut_penalty + "'";
+bool choose_segmentation(double cut_penalty, double least_p, std::string& error) {
+  char why[96];
+  if (!(cut_penalty >= 0.0 && cut_penalty <= 1000.0)) {
+    std::snprintf(why, sizeof why, "--cut-penalty wants a number in 0..1000, got %g", cut_penalty);
+    error = why;
     return false;
   }
-  if (least_p != nullptr && !parse_in_range(least_p, 0.0, 1.0, p.min_probability)) {
-    error = std::string("--least-p wants a number in 0..1, got '") + least_p + "'";
+  if (!(least_p >= 0.0 && least_p <= 1.0)) {
+    std::snprintf(why, sizeof why, "--least-p wants a number in 0..1, got %g", least_p);
+    error = why;
     return false;
   }
-  g_segmentation = p;
+  g_segmentation.cut_penalty = cut_penalty;
+  g_segmentation.min_probability = least_p;
   return true;
 }
 

@@ -22,10 +22,10 @@ namespace imitfilm::imitation {
 // set (model_set.hpp) without a build. One choice per process, made before the first demo is read.
 void use_segmentation(const ChangePointParams& params);
 const ChangePointParams& segmentation_in_use();
-// The command-line form: either may be nullptr (that value stays the shipped one); false, with
-// `error` saying what is wrong, for a value that is not a number in range (penalty 0..1000, least
-// p 0..1), and nothing changes.
-bool choose_segmentation(const char* cut_penalty, const char* least_p, std::string& error);
+// The two values the command line sets (tools/imitfilm/demo_reading_options.hpp): false, with
+// `error` naming the option, for one out of range (penalty 0..1000, least p 0..1, NaN), and then
+// nothing changes.
+bool choose_segmentation(double cut_penalty, double least_p, std::string& error);
 inline constexpr const char* kCutPenaltyHelp =
     "the log-probability a cut in a demo must gain, 0..1000 (default 3; higher cuts single-style demos less and finds fewer mixed boundaries)";
 inline constexpr const char* kLeastPHelp =

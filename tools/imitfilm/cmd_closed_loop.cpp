@@ -32,10 +32,10 @@
 #include "sim/closed_loop/sim_detector.hpp"
 #include "sim/groundtruth/labels_io.hpp"
 #include "tools/common/command.hpp"
+#include "tools/imitfilm/demo_reading_options.hpp"
 #include "tools/imitation/demo_camera_motion.hpp"
 #include "tools/imitation/demo_subject_orientation.hpp"
 #include "tools/imitation/imitation_job.hpp"
-#include "tools/imitation/model_set.hpp"
 #include "tools/imitfilm/apps.hpp"
 #if defined(IMITFILM_HAVE_TRAINER)
 #include "models/trainer/scratch.hpp"
@@ -62,9 +62,9 @@ constexpr cli::OptionSpec kOptions[] = {
      "the demo camera's motion (each segment's initial action) and the subject's orientation from the demo's labels (default) or estimated from its video as for a plain video: labels|estimated"},
     {"demo-input", cli::OptionKind::kValue,
      "what each demo is read from: its labels and exact frames (default: the boxes the models were trained on), or its rendered MJPG video and first box as a plain video (the subject tracked, camera motion and orientation estimated), or that with the simulated detector's boxes once a second (DIR/*/demo.detections): labels|video|video+detector"},
-    {"models", cli::OptionKind::kValue, imitation::kModelsOptionHelp},
-    {"cut-penalty", cli::OptionKind::kValue, imitation::kCutPenaltyHelp},
-    {"least-p", cli::OptionKind::kValue, imitation::kLeastPHelp},
+    tools::kModelsOption,
+    tools::kCutPenaltyOption,
+    tools::kLeastPOption,
 };
 constexpr std::size_t kNumOptions = sizeof kOptions / sizeof kOptions[0];
 
@@ -367,11 +367,8 @@ int run(int argc, char** argv) {
     return fail(cli::kExitUsage, cmd, "--demo-input video estimates the demo's motion: --demo-motion labels does not apply");
   }
   if (from_video) motion = imitation::DemoMotion::kEstimated;  // all a video has (also the baseline's)
-  std::string models_error;
-  if (!imitation::choose_models(args.value("models"), models_error)) return fail(cli::kExitUsage, cmd, "%s", models_error.c_str());
-  if (!imitation::choose_segmentation(args.value("cut-penalty"), args.value("least-p"), models_error)) {
-    return fail(cli::kExitUsage, cmd, "%s", models_error.c_str());
-  }
+  std::string refused;
+  if (!tools::apply_demo_reading_options(args, refused)) return fail(cli::kExitUsage, cmd, "%s", refused.c_str());
   std::vector<sim::Style> styles;
   const std::string list = args.value_or("styles", "fly-by,fly-through,follow,orbiting,super-dolly");
   for (std::size_t p = 0; p <= list.size();) {

@@ -16,8 +16,8 @@
 #include <string>
 
 #include "tools/common/command.hpp"
+#include "tools/imitfilm/demo_reading_options.hpp"
 #include "tools/imitation/imitation_job.hpp"
-#include "tools/imitation/model_set.hpp"
 #include "tools/imitfilm/apps.hpp"
 
 namespace {
@@ -38,9 +38,9 @@ constexpr cli::OptionSpec kOptions[] = {
     {"framing-gain", cli::OptionKind::kValue, "share of the framing error corrected per frame, 0..1 (default 0.5)"},
     {"demo-motion", cli::OptionKind::kValue,
      "with a labels file: the demo camera's motion (initial actions) and the subject's orientation from the labels (default) or estimated from the video as for a plain video: labels|estimated"},
-    {"models", cli::OptionKind::kValue, imitation::kModelsOptionHelp},
-    {"cut-penalty", cli::OptionKind::kValue, imitation::kCutPenaltyHelp},
-    {"least-p", cli::OptionKind::kValue, imitation::kLeastPHelp},
+    tools::kModelsOption,
+    tools::kCutPenaltyOption,
+    tools::kLeastPOption,
 };
 constexpr std::size_t kNumOptions = sizeof kOptions / sizeof kOptions[0];
 
@@ -84,11 +84,8 @@ int run(int argc, char** argv) {
   if (args.has("demo-motion") && !imitation::parse_demo_motion(args.value("demo-motion"), motion)) {
     return fail(cli::kExitUsage, cmd, "--demo-motion wants labels or estimated, got '%s'", args.value("demo-motion"));
   }
-  std::string models_error;
-  if (!imitation::choose_models(args.value("models"), models_error)) return fail(cli::kExitUsage, cmd, "%s", models_error.c_str());
-  if (!imitation::choose_segmentation(args.value("cut-penalty"), args.value("least-p"), models_error)) {
-    return fail(cli::kExitUsage, cmd, "%s", models_error.c_str());
-  }
+  std::string refused;
+  if (!tools::apply_demo_reading_options(args, refused)) return fail(cli::kExitUsage, cmd, "%s", refused.c_str());
   tools::register_apps();
   imitation::DemoInput demo;
   std::vector<std::uint8_t> raw;

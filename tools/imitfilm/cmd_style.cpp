@@ -20,7 +20,7 @@
 
 #include "film/style/segmenter.hpp"
 #include "tools/common/command.hpp"
-#include "tools/imitation/model_set.hpp"
+#include "tools/imitfilm/demo_reading_options.hpp"
 #include "tools/imitation/style_extract.hpp"
 
 namespace {
@@ -40,9 +40,9 @@ constexpr cli::OptionSpec kOptions[] = {
     {"paper-rule", cli::OptionKind::kFlag, "segment by the paper's running 0.6 drop rule instead of the best segmentation"},
     {"demo-motion", cli::OptionKind::kValue,
      "with --labels: the camera's motion (each segment's initial action) and the subject's orientation from the labels (default) or estimated from the video as for a plain video: labels|estimated"},
-    {"models", cli::OptionKind::kValue, imitation::kModelsOptionHelp},
-    {"cut-penalty", cli::OptionKind::kValue, imitation::kCutPenaltyHelp},
-    {"least-p", cli::OptionKind::kValue, imitation::kLeastPHelp},
+    tools::kModelsOption,
+    tools::kCutPenaltyOption,
+    tools::kLeastPOption,
 };
 constexpr std::size_t kNumOptions = sizeof kOptions / sizeof kOptions[0];
 
@@ -79,11 +79,8 @@ int run(int argc, char** argv) {
     return fail(cli::kExitUsage, cmd, "--demo-motion wants labels or estimated, got '%s'", args.value("demo-motion"));
   }
   if (labels == nullptr) motion = imitation::DemoMotion::kEstimated;  // a video has no labels
-  std::string models_error;
-  if (!imitation::choose_models(args.value("models"), models_error)) return fail(cli::kExitUsage, cmd, "%s", models_error.c_str());
-  if (!imitation::choose_segmentation(args.value("cut-penalty"), args.value("least-p"), models_error)) {
-    return fail(cli::kExitUsage, cmd, "%s", models_error.c_str());
-  }
+  std::string refused;
+  if (!tools::apply_demo_reading_options(args, refused)) return fail(cli::kExitUsage, cmd, "%s", refused.c_str());
   imitation::StyleExtraction ex;
   try {
     const auto segmenter = args.has("paper-rule") ? imitation::Segmenter::kPaperRule : imitation::Segmenter::kChangePoints;
