@@ -52,7 +52,7 @@ const char* to_string(ActionOverrideStatus s) {
       return "the action-network override needs one network, or one per style-file segment";
     case ActionOverrideStatus::kBadBlob: return "an override blob is missing, damaged or not a quantised action network";
     case ActionOverrideStatus::kOtherModels:
-      return "an override action network was made for other models (data digest differs from the shipped models)";
+      return "an override action network was made for other encoders or another style network than the models flown (digest differs)";
     case ActionOverrideStatus::kLayerRefused: return "an override action network's layers were refused by the integer runtime";
   }
   return "unknown";
@@ -162,14 +162,24 @@ ActionOverrideStatus FilmApp::configure_override(const ActionNetOverride& o, std
   if (o.count == 0 || o.count > kMaxSegments || (o.count != 1 && o.count != n_segments)) {
     return ActionOverrideStatus::kBadCount;
   }
-  static models::nets::QuantModels q;  // ~150 KiB, init only
+  static models::nets::QuantModels q;  // ~150 KiB, init only (a whole models blob is read into it too)
   for (std::size_t i = 0; i < o.count; ++i) {
     override_entry_ = i;
+    // An action blob names the networks it was made for in its digest field; a whole models blob
+    // (its action network is the one flown) is named by its own encoders and style network.
     models::blob::BlobHeader h;
-    override_blob_status_ = o.blob[i] == nullptr ? models::blob::BlobStatus::kTooSmall
-                                                 : models::nets::read_quant_action_blob(o.blob[i], o.size[i], q, &h);
-    if (override_blob_status_ != models::blob::BlobStatus::kOk) return ActionOverrideStatus::kBadBlob;
-    if (h.data_digest != models_digest) return ActionOverrideStatus::kOtherModels;
+    std::uint64_t named = 0;
+    if (o.blob[i] != nullptr &&
+        models::nets::read_quant_blob(o.blob[i], o.size[i], q, &h) == models::blob::BlobStatus::kOk) {
+      override_blob_status_ = models::blob::BlobStatus::kOk;
+      named = models::nets::style_models_digest(q, h.data_digest);
+    } else {
+      override_blob_status_ = o.blob[i] == nullptr ? models::blob::BlobStatus::kTooSmall
+                                                   : models::nets::read_quant_action_blob(o.blob[i], o.size[i], q, &h);
+      if (override_blob_status_ != models::blob::BlobStatus::kOk) return ActionOverrideStatus::kBadBlob;
+      named = h.data_digest;
+    }
+    if (named != models_digest) return ActionOverrideStatus::kOtherModels;
     if (override_nets_[i].configure(q) != models::nets::IntStatus::kOk) return ActionOverrideStatus::kLayerRefused;
   }
   override_entry_ = 0;
@@ -201,15 +211,15 @@ FilmAppStatus FilmApp::setup(const FilmConfig& config) {
                         : other->blob == nullptr ? models::blob::BlobStatus::kTooSmall
                                                  : models::nets::read_quant_blob(other->blob, other->size, q, &header);
   if (models_blob_status_ != models::blob::BlobStatus::kOk) return FilmAppStatus::kModelsRefused;
-  // The style file must come from these very encoders and style network (NETS-031).
-  if (candidate_style.model_digest != models::nets::style_models_digest(q, header.data_digest)) {
-    return FilmAppStatus::kStyleMismatch;
-  }
+  // The style file and any substitute action networks must come from these very encoders and style
+  // network (NETS-031): two sets trained on the same data name the same data digest, not this one.
+  const std::uint64_t networks_digest = models::nets::style_models_digest(q, header.data_digest);
+  if (candidate_style.model_digest != networks_digest) return FilmAppStatus::kStyleMismatch;
   // Substitute action networks, checked before the app's configuration changes (only the override
   // networks themselves are written; a refused configure never flies).
   override_status_ = ActionOverrideStatus::kOk;
   if (action_override_ != nullptr) {
-    override_status_ = configure_override(*action_override_, candidate_style.n_segments, header.data_digest);
+    override_status_ = configure_override(*action_override_, candidate_style.n_segments, networks_digest);
     if (override_status_ != ActionOverrideStatus::kOk) return FilmAppStatus::kActionOverrideRefused;
   }
   config_ = candidate;

@@ -95,7 +95,10 @@ const char* to_string(FilmAppStatus s);
 // action blob (models/nets/quant_blob.hpp, read_quant_action_blob): `count` == 1 serves every segment
 // of the style file, `count` == the style file's segment count gives segment i its own network
 // (a mixed demo's baseline learns each segment from that segment alone). Every blob must name the
-// models flown (their training-data digest, its data_digest) and its layers must pass kernels/qnn;
+// encoders and style network flown in its digest field (models/nets style_models_digest, as the
+// style file's model digest does: an action network is trained on their embeddings and style
+// feature, so one made for a sibling set trained on the same data is refused; a whole models blob
+// is named by its own encoders and style network) and its layers must pass kernels/qnn;
 // configure() copies what it needs, the bytes need to live only until then.
 // Not part of the flight log's config record (an action network is ~41 KB, the record at most
 // 4 KiB): a log flown with one replays only with the same override set (film/app/README.md).
@@ -108,7 +111,7 @@ enum class ActionOverrideStatus : std::uint8_t {
   kOk,
   kBadCount,      // count is 0, above kMaxSegments, or neither 1 nor the style file's segment count
   kBadBlob,       // a blob is missing, damaged or not an action network (action_override_blob_status())
-  kOtherModels,   // a blob was made for other encoders / style network (data digest differs)
+  kOtherModels,   // a blob was made for other encoders / style network (its digest is not theirs)
   kLayerRefused,  // a blob's layers were refused by the integer runtime (IntActionNet::configure)
 };
 const char* to_string(ActionOverrideStatus s);

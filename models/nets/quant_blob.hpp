@@ -21,8 +21,8 @@ blob::BlobStatus read_quant_blob(const std::uint8_t* data, std::size_t size, Qua
 
 // The action network alone (NETS-011; film/app's action-network override, models/trainer/scratch):
 // a blob of kind kQuantized with only the tensors of for_each_action_tensor. By convention its
-// data_digest names the models whose encoders and style network it works with (the shipped
-// blob's data_digest), its seed the seed it was trained with.
+// data_digest field names the encoders and style network it works with (their
+// style_models_digest, below: what film/app checks), its seed the seed it was trained with.
 std::size_t quant_action_blob_capacity();
 blob::BlobStatus write_quant_action_blob(QuantModels& m, std::uint64_t models_digest, std::uint64_t seed,
                                          std::uint8_t* buffer, std::size_t capacity, std::size_t& size);

@@ -51,12 +51,12 @@ struct ScratchResult {
   double initial_loss = 0.0, final_loss = 0.0;  // mean Euclidean error of a_{t+1} on the tuples
   double train_s = 0.0, quantize_s = 0.0;       // wall time
   std::unique_ptr<fl::ActionNetwork> net;       // the float weights
-  std::vector<std::uint8_t> blob;               // the quantised action blob (data_digest = models_digest)
+  std::vector<std::uint8_t> blob;               // the quantised action blob (its digest field = models_digest)
 };
 
 // Everything for one segment: tuples, training from random init, calibration on the segment,
-// quantisation, the blob. `models_digest` is the shipped models' data digest (what the style file
-// and film/app check). Fails (ok false, error says why) for a segment of fewer than 2 snippets.
+// quantisation, the blob. `models_digest` names the encoders and style network the network will fly
+// with (their models/nets style_models_digest: the style file's model digest; film/app checks it). Fails (ok false, error says why) for a segment of fewer than 2 snippets.
 ScratchResult train_scratch_segment(const nets::FloatModels& shipped, std::uint64_t models_digest,
                                     const features::ClipFeatures& demo, int s0, int s1, const ScratchConfig& cfg);
 

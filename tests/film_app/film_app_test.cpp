@@ -28,7 +28,8 @@ FilmApp& app() {
   return a;
 }
 
-// The shipped blob's training-data digest (what substitute action networks name).
+// The shipped blob's training-data digest (what a models blob names; style files and substitute
+// action networks name shipped_digest()).
 std::uint64_t shipped_data_digest() {
   static models::nets::QuantModels q;
   static std::uint64_t digest = 0;
@@ -50,6 +51,14 @@ std::uint64_t style_digest_of_shipped_networks(std::uint64_t data_digest) {
   return models::nets::style_models_digest(q, data_digest);
 }
 std::uint64_t shipped_digest() { return style_digest_of_shipped_networks(shipped_data_digest()); }
+// A sibling set: trained on the same data, another style network (its classifier's first bias
+// raised, as shipped_as_blob's other_classifier makes it).
+std::uint64_t sibling_style_digest() {
+  static models::nets::QuantModels q;
+  EXPECT_EQ(models::weights::load_shipped(q, nullptr), models::blob::BlobStatus::kOk);
+  q.cls.bias[0] += 1000;
+  return models::nets::style_models_digest(q, shipped_data_digest());
+}
 
 FilmConfig& valid_config() {
   static FilmConfig c;
@@ -304,9 +313,11 @@ std::vector<std::uint8_t> models_blob(std::uint64_t digest, bool bad_layer = fal
 }
 
 TEST_F(FilmAppTest, FAPP034_BadActionNetworkOverrideIsRefusedAndSaysWhy) {
-  const std::vector<std::uint8_t> good = action_blob(shipped_data_digest());
-  const std::vector<std::uint8_t> other = action_blob(shipped_data_digest() + 1);
-  const std::vector<std::uint8_t> bad_layer = action_blob(shipped_data_digest(), true);
+  // A substitute names the encoders and style network it was made for (their style_models_digest).
+  const std::vector<std::uint8_t> good = action_blob(shipped_digest());
+  const std::vector<std::uint8_t> other = action_blob(shipped_digest() + 1);
+  const std::vector<std::uint8_t> data_digest_only = action_blob(shipped_data_digest());
+  const std::vector<std::uint8_t> bad_layer = action_blob(shipped_digest(), true);
   std::vector<std::uint8_t> damaged = good;
   damaged[damaged.size() / 2] ^= 0x40;
   std::vector<std::uint8_t> garbage(300, 0x5A);
@@ -346,6 +357,15 @@ TEST_F(FilmAppTest, FAPP034_BadActionNetworkOverrideIsRefusedAndSaysWhy) {
   o.blob[1] = other.data();
   o.size[1] = other.size();
   refused(ActionOverrideStatus::kOtherModels, "other models");
+  o.blob[1] = data_digest_only.data();
+  o.size[1] = data_digest_only.size();
+  refused(ActionOverrideStatus::kOtherModels, "named by the training data's digest alone");
+  // A whole models blob is named by its own encoders and style network: the shipped one serves, a
+  // sibling trained on the same data with another style network does not.
+  const std::vector<std::uint8_t> whole_sibling = shipped_as_blob(shipped_data_digest(), true, false, true);
+  o.blob[1] = whole_sibling.data();
+  o.size[1] = whole_sibling.size();
+  refused(ActionOverrideStatus::kOtherModels, "a whole blob of a sibling set");
   o.blob[1] = bad_layer.data();
   o.size[1] = bad_layer.size();
   refused(ActionOverrideStatus::kLayerRefused, "weight -128");
@@ -357,7 +377,12 @@ TEST_F(FilmAppTest, FAPP034_BadActionNetworkOverrideIsRefusedAndSaysWhy) {
   char err[256] = "";
   EXPECT_FALSE(app().configure_for_replay(rec.data(), n, err, sizeof err));
   EXPECT_NE(std::string(err).find("substitute action networks"), std::string::npos) << err;
-  // Good ones: one per segment, or one for all; nullptr again flies the shipped network.
+  // Good ones: one per segment (here an action blob and the shipped whole blob), or one for all;
+  // nullptr again flies the shipped network.
+  const std::vector<std::uint8_t> whole_shipped = models_blob(shipped_data_digest());
+  o.blob[1] = whole_shipped.data();
+  o.size[1] = whole_shipped.size();
+  EXPECT_EQ(app().configure(valid_config(), FilmDevices{}), FilmAppStatus::kOk) << to_string(app().action_override_status());
   o.blob[1] = good.data();
   o.size[1] = good.size();
   EXPECT_EQ(app().configure(valid_config(), FilmDevices{}), FilmAppStatus::kOk);
@@ -387,8 +412,8 @@ TEST_F(FilmAppTest, FAPP051_OtherModelsFlyInPlaceOfTheShippedOnesAndBadOnesAreRe
   EXPECT_TRUE(app().models_overridden());
   EXPECT_EQ(app().style().model_digest, other_style_digest);
   // Substitute action networks must be made for the models flown, not the shipped ones.
-  const std::vector<std::uint8_t> shipped_action = action_blob(shipped_data_digest());
-  const std::vector<std::uint8_t> other_action = action_blob(other_digest);
+  const std::vector<std::uint8_t> shipped_action = action_blob(shipped_digest());
+  const std::vector<std::uint8_t> other_action = action_blob(other_style_digest);
   ActionNetOverride o;
   o.blob[0] = shipped_action.data();
   o.size[0] = shipped_action.size();
@@ -433,6 +458,23 @@ TEST_F(FilmAppTest, FAPP051_OtherModelsFlyInPlaceOfTheShippedOnesAndBadOnesAreRe
   ModelsOverride sibling{same_data.data(), same_data.size()};
   app().set_models_override(&sibling);
   EXPECT_EQ(app().configure(valid_config(), FilmDevices{}), FilmAppStatus::kStyleMismatch);
+  // Nor do substitute action networks made for the shipped networks, with a style file made for the
+  // sibling: they were trained on the shipped style network's features.
+  static FilmConfig made_for_sibling;  // large: static
+  ASSERT_TRUE(testing::make_config(made_for_sibling, sibling_style_digest()));
+  made_for_sibling.inject_task = 0xFFFFFFFFu;
+  made_for_sibling.inject_every = 0;
+  ASSERT_EQ(app().configure(made_for_sibling, FilmDevices{}), FilmAppStatus::kOk);
+  o.blob[0] = shipped_action.data();
+  o.size[0] = shipped_action.size();
+  app().set_action_override(&o);
+  EXPECT_EQ(app().configure(made_for_sibling, FilmDevices{}), FilmAppStatus::kActionOverrideRefused);
+  EXPECT_EQ(app().action_override_status(), ActionOverrideStatus::kOtherModels);
+  const std::vector<std::uint8_t> sibling_action = action_blob(sibling_style_digest());
+  o.blob[0] = sibling_action.data();
+  o.size[0] = sibling_action.size();
+  EXPECT_EQ(app().configure(made_for_sibling, FilmDevices{}), FilmAppStatus::kOk);
+  app().set_action_override(nullptr);
   app().set_models_override(nullptr);
   // nullptr flies the shipped models again.
   EXPECT_EQ(app().configure(valid_config(), FilmDevices{}), FilmAppStatus::kOk);

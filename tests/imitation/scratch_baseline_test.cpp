@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "film/style/style_file.hpp"
 #include "models/features/extract.hpp"
 #include "models/trainer/scratch.hpp"
 #include "models/weights/shipped.hpp"
@@ -56,8 +57,12 @@ TEST_F(ImitationScratchBaseline, ScratchNetworkFliesAndItsLogReplaysWithIt) {  /
   const auto shipped = models::trainer::load_shipped_float_models(digest, error);
   ASSERT_NE(shipped, nullptr) << error;
   const models::features::ClipFeatures demo = models::features::extract_clip(*dir_ + "/demo.json");
+  // The network names the encoders and style network it flies with, as the style file does.
+  film::StyleFile style;
+  ASSERT_EQ(film::decode_style_file(style_->data(), style_->size(), style), film::StyleFileStatus::kOk);
   models::trainer::ScratchConfig cfg;
-  const models::trainer::ScratchResult net = models::trainer::train_scratch_segment(*shipped, digest, demo, 0, demo.snippets(), cfg);
+  const models::trainer::ScratchResult net =
+      models::trainer::train_scratch_segment(*shipped, style.model_digest, demo, 0, demo.snippets(), cfg);
   ASSERT_TRUE(net.ok) << net.error;
   std::printf("[IMT-040] %d tuples, loss %.4f -> %.4f, %.2f s training + %.3f s quantisation\n", net.tuples,
               net.initial_loss, net.final_loss, net.train_s, net.quantize_s);

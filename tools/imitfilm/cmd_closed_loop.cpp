@@ -174,7 +174,7 @@ void fly_baseline(const imitation::DemoInput& demo, const std::string& dir, cons
       const int s0 = snippet_at(sf.segments[i].start_s);
       const int s1 = i + 1 < sf.n_segments ? snippet_at(sf.segments[i + 1].start_s) : clip.snippets();
       cfg.seed = 1 + i;  // fixed: the same demo gets the same networks
-      tr::ScratchResult r = tr::train_scratch_segment(*shipped, shipped_digest, clip, s0, s1, cfg);
+      tr::ScratchResult r = tr::train_scratch_segment(*shipped, sf.model_digest, clip, s0, s1, cfg);
       b.tuples.push_back(r.tuples);
       if (!r.ok) throw std::runtime_error("segment " + std::to_string(i) + ": " + r.error);
       b.train_s.push_back(r.train_s + r.quantize_s);
