@@ -354,9 +354,8 @@ int run(int argc, char** argv) {
   const int mixed_steps = args.has("no-baseline") ? 0 : static_cast<int>(baseline_steps);
   const int single_steps = args.has("baseline-single") ? mixed_steps : 0;
   imitation::DemoMotion motion = imitation::DemoMotion::kLabels;
-  if (args.has("demo-motion") && !imitation::parse_demo_motion(args.value("demo-motion"), motion)) {
-    return fail(cli::kExitUsage, cmd, "--demo-motion wants labels or estimated, got '%s'", args.value("demo-motion"));
-  }
+  std::string refused;
+  if (!tools::read_demo_motion(args, motion, refused)) return fail(cli::kExitUsage, cmd, "%s", refused.c_str());
   const std::string demo_input = args.value_or("demo-input", "labels");
   if (demo_input != "labels" && demo_input != "video" && demo_input != "video+detector") {
     return fail(cli::kExitUsage, cmd, "--demo-input wants labels, video or video+detector, got '%s'", demo_input.c_str());
@@ -367,7 +366,6 @@ int run(int argc, char** argv) {
     return fail(cli::kExitUsage, cmd, "--demo-input video estimates the demo's motion: --demo-motion labels does not apply");
   }
   if (from_video) motion = imitation::DemoMotion::kEstimated;  // all a video has (also the baseline's)
-  std::string refused;
   if (!tools::apply_demo_reading_options(args, refused)) return fail(cli::kExitUsage, cmd, "%s", refused.c_str());
   std::vector<sim::Style> styles;
   const std::string list = args.value_or("styles", "fly-by,fly-through,follow,orbiting,super-dolly");

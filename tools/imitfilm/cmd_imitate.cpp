@@ -81,10 +81,8 @@ int run(int argc, char** argv) {
     return fail(cli::kExitUsage, cmd, "--box wants x,y,w,h in pixels, got '%s'", args.value("box"));
   }
   imitation::DemoMotion motion = imitation::DemoMotion::kLabels;
-  if (args.has("demo-motion") && !imitation::parse_demo_motion(args.value("demo-motion"), motion)) {
-    return fail(cli::kExitUsage, cmd, "--demo-motion wants labels or estimated, got '%s'", args.value("demo-motion"));
-  }
   std::string refused;
+  if (!tools::read_demo_motion(args, motion, refused)) return fail(cli::kExitUsage, cmd, "%s", refused.c_str());
   if (!tools::apply_demo_reading_options(args, refused)) return fail(cli::kExitUsage, cmd, "%s", refused.c_str());
   tools::register_apps();
   imitation::DemoInput demo;
