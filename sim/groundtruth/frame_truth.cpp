@@ -86,7 +86,7 @@ FrameTruth frame_truth_at(const Scene& scene, const SubjectTrack& subject, const
   f.action_s = f.box_h / ih;
 
   // Visibility: body sample points inside the image and not behind a static object.
-  int seen = 0;
+  int seen = 0, covered = 0;
   constexpr int kSamples = 7;
   const double fr[kSamples] = {0.05, 0.25, 0.45, 0.6, 0.72, 0.85, 0.95};
   for (double z : fr) {
@@ -101,9 +101,10 @@ FrameTruth frame_truth_at(const Scene& scene, const SubjectTrack& subject, const
         break;
       }
     }
-    if (!hidden) ++seen;
+    ++(hidden ? covered : seen);
   }
   f.visible_fraction = static_cast<double>(seen) / kSamples;
+  f.occluded_fraction = static_cast<double>(covered) / kSamples;
   f.visible = f.box_w > 0 && f.box_h > 0 && f.visible_fraction >= 0.5;
   return f;
 }

@@ -32,6 +32,9 @@ struct FrameTruth {
   bool in_front = false;            // any part of the body in front of the camera
   double visible_fraction = 0.0;    // of 7 body sample points: in the image and not hidden by an object
   bool visible = false;             // clipped box not empty and visible_fraction >= 0.5
+  // Of the same 7 points: in the image but hidden by an object (a building between camera and
+  // subject). Truth for people reading a flight (hidden_by_scene below); not in the labels files.
+  double occluded_fraction = 0.0;
   // Upper-body orientation relative to the camera: phi = yaw_subject - bearing(subject -> camera),
   // so phi = 0 faces the camera, |phi| = pi shows the back.
   double orient_sin = 0.0, orient_cos = 1.0;
@@ -43,6 +46,12 @@ struct FrameTruth {
   Style style = Style::kFlyBy;
   int segment = 0;
 };
+
+// The subject is not visible because the scene covers it, not because the camera looks elsewhere:
+// at least half of its sample points lie in the picture, and objects hide enough of them.
+inline bool hidden_by_scene(const FrameTruth& f) {
+  return !f.visible && f.box_w > 0 && f.box_h > 0 && f.visible_fraction + f.occluded_fraction >= 0.5;
+}
 
 // Everything that produces a clip's frames and labels: world, subject, trajectory, camera.
 struct ClipWorld {

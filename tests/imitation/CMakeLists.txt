@@ -49,6 +49,11 @@ if(IMITFILM_HOST_TOOLS AND NOT CMAKE_CROSSCOMPILING AND TARGET imitfilm_imitatio
     SOURCES style_extract_test.cpp
     LIBS imitfilm_imitation_test_fixture imitfilm_models_features)
 
+  # IMT-105: why a single-style closed-loop flight failed (hand-made verdicts, no flight).
+  imitfilm_add_gtest(imitation_diagnosis_tests
+    SOURCES flight_diagnosis_test.cpp
+    LIBS imitfilm_imitation)
+
   # IMT-100..IMT-102: other models than the shipped ones (--models DIR): read, flown, replayed, refused.
   imitfilm_add_gtest(imitation_model_set_tests
     SOURCES model_set_test.cpp

@@ -1,4 +1,4 @@
-// ImitationScene: the new scene of an imitation flight. SCL-010..013.
+// ImitationScene: the new scene of an imitation flight. SCL-010..014.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -118,4 +118,37 @@ TEST(ImitationScene, SCL_013_SubjectKeepsWalkingAndDurationIsChecked) {
   EXPECT_THROW(ImitationScene(spec(1, 601.0)), std::invalid_argument);
   EXPECT_THROW(ImitationScene(spec(1, std::nan(""))), std::invalid_argument);
   EXPECT_NO_THROW(ImitationScene(spec(1, 1.0)));
+}
+
+TEST(ImitationScene, SCL_014_ASubjectBehindABuildingIsHiddenByTheSceneOneOutOfViewIsNot) {
+  const ImitationScene sc(spec(3));
+  const CameraPose p = sc.start_pose();
+  const FrameTruth clear = truth_from(sc, p, 0.0);
+  ASSERT_TRUE(clear.visible);
+  EXPECT_EQ(clear.occluded_fraction, 0.0);
+  EXPECT_FALSE(hidden_by_scene(clear));
+  // A building halfway between the camera and the subject's feet.
+  Scene walled = sc.scene();
+  const Vec3 feet = sc.subject().at(0.0).position_m;
+  Box wall;
+  wall.centre_m = 0.5 * (p.position_m.head<2>() + feet.head<2>());
+  wall.yaw_rad = std::atan2(feet.y() - p.position_m.y(), feet.x() - p.position_m.x());
+  wall.half_length_m = 0.5;
+  wall.half_width_m = 6.0;
+  wall.z_max_m = 20.0;
+  walled.objects.push_back(wall);
+  const FrameTruth behind = frame_truth_at(walled, sc.subject(), sc.look(), sc.camera(), [&](double) { return p; }, 0,
+                                           0.0, Style::kOrbiting, 0);
+  EXPECT_FALSE(behind.visible);
+  EXPECT_EQ(behind.visible_fraction, 0.0);
+  EXPECT_EQ(behind.occluded_fraction, 1.0);
+  EXPECT_GT(behind.box_h, 40.0);  // still where the picture would show it
+  EXPECT_TRUE(hidden_by_scene(behind));
+  // The camera turned away: not visible, and not the scene's doing.
+  CameraPose away = p;
+  away.yaw_rad += kPi;
+  const FrameTruth elsewhere = truth_from(sc, away, 0.0);
+  EXPECT_FALSE(elsewhere.visible);
+  EXPECT_EQ(elsewhere.occluded_fraction, 0.0);
+  EXPECT_FALSE(hidden_by_scene(elsewhere));
 }

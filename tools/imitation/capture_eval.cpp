@@ -5,6 +5,7 @@
 
 #include "models/features/extract.hpp"
 #include "sim/geometry/camera.hpp"
+#include "sim/groundtruth/frame_truth.hpp"
 
 namespace imitfilm::imitation {
 
@@ -54,6 +55,9 @@ CaptureVerdict judge_capture(const FlightResult& flight, const film::StyleFile& 
       }
     }
     sv.frames = static_cast<int>(idx.size());
+    int hidden = 0;
+    for (std::size_t i : idx) hidden += sim::hidden_by_scene(flight.truths[i]) ? 1 : 0;
+    sv.hidden_by_scene = idx.empty() ? 0.0 : static_cast<double>(hidden) / static_cast<double>(idx.size());
     sv.live_agreement = sv.live_snippets > 0 ? static_cast<double>(live_agree) / sv.live_snippets : 0.0;
     if (idx.size() >= 8) {
       std::vector<sim::FrameTruth> truths;
@@ -77,6 +81,9 @@ CaptureVerdict judge_capture(const FlightResult& flight, const film::StyleFile& 
           sim::check_style(truths, static_cast<sim::Style>(judged), sim::PinholeCamera::zenmuse_x3_640x480(), thresholds);
       sv.geometric_pass = check.pass;
       sv.geometric_summary = check.summary();
+      for (const sim::StyleMeasure& m : check.measures) {
+        if (!m.pass) sv.geometric_failed.push_back(m.name);
+      }
     } else {
       sv.geometric_summary = "too few frames to judge";
     }

@@ -31,6 +31,11 @@ struct SegmentVerdict {
   int live_snippets = 0;
   bool geometric_pass = false;
   std::string geometric_summary;
+  std::vector<std::string> geometric_failed;  // the names of the geometric measures that failed
+  // Of the segment's judged frames, those in which the scene hid the subject from the camera (a
+  // building between them: sim hidden_by_scene). Not a verdict: it tells a reader of a failed flight
+  // whether the scene, rather than the reading or the flying, lost the subject.
+  double hidden_by_scene = 0.0;
 };
 
 struct CaptureVerdict {

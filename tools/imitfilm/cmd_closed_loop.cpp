@@ -35,6 +35,7 @@
 #include "tools/imitfilm/demo_reading_options.hpp"
 #include "tools/imitation/demo_camera_motion.hpp"
 #include "tools/imitation/demo_subject_orientation.hpp"
+#include "tools/imitation/flight_diagnosis.hpp"
 #include "tools/imitation/imitation_job.hpp"
 #include "tools/imitfilm/apps.hpp"
 #if defined(IMITFILM_HAVE_TRAINER)
@@ -107,6 +108,14 @@ bool captured_all_as(const std::vector<imitation::SegmentVerdict>& segments, int
     if (s.captured_style != style) return false;
   }
   return true;
+}
+
+// Why a single-style flight failed (flight_diagnosis.hpp); nothing for a mixed demo's flight or one
+// that did not fly.
+std::optional<imitation::FlightDiagnosis> diagnosis_of(const std::string& demo_style, const std::vector<imitation::SegmentVerdict>& segs) {
+  const auto label = sim::parse_style(demo_style);
+  if (!label || segs.empty()) return std::nullopt;
+  return imitation::diagnose_single_style_flight(static_cast<int>(*label), segs);
 }
 
 bool make_dir(const std::string& p) { return mkdir(p.c_str(), 0755) == 0 || errno == EEXIST; }
@@ -395,6 +404,12 @@ int run(int argc, char** argv) {
                      static_cast<unsigned long long>(demo_seed), static_cast<unsigned long long>(scene_seed),
                      r.segments.empty() || r.segments[0].captured_style < 0 ? "none" : style_text(r.segments[0].captured_style),
                      r.geometric ? "pass" : "fail", r.error.empty() ? "" : ": ", r.error.c_str(), r.wall_s);
+        const auto why = diagnosis_of(r.demo_style, r.segments);
+        if (why && why->cause != imitation::FailureCause::kNone) {
+          std::fprintf(stderr, "    why: %s (read as %s; captured as %s; geometric: %s; subject hidden by the scene in %.0f %% of the frames)\n",
+                       imitation::to_string(why->cause), why->read_as.c_str(), why->captured_as.c_str(),
+                       why->geometric_failed.empty() ? "passed" : why->geometric_failed.c_str(), 100.0 * why->hidden_by_scene);
+        }
         if (single_steps > 0) {
           print_segments(stderr, "baseline", r.baseline.segments);
           if (!r.baseline.error.empty()) std::fprintf(stderr, "    baseline: %s\n", r.baseline.error.c_str());
@@ -511,6 +526,32 @@ int run(int argc, char** argv) {
       std::fprintf(md, "| %s | %d | %.2f | %.2f | %.2f | %.2f |\n", sim::to_string(st), a.n, double(a.demo_ok) / a.n,
                    double(a.classified) / a.n, double(a.geometric) / a.n, a.live / a.n);
     }
+    // Why each failed flight failed (flight_diagnosis.hpp): the reading, the scene or the flight.
+    int failed = 0, by_cause[4] = {0, 0, 0, 0};
+    for (const FlightRow& r : rows) {
+      const auto d = diagnosis_of(r.demo_style, r.segments);
+      if (!d || d->cause == imitation::FailureCause::kNone) continue;
+      ++failed;
+      ++by_cause[static_cast<int>(d->cause)];
+    }
+    if (failed > 0) {
+      std::fprintf(md, "\n### Flights that failed, and why\n\n%d single-style flight(s) failed: %d with the demo misread (the flight imitated "
+                       "what was read), %d with the subject hidden by the scene in at least %.0f %% of a segment's judged frames "
+                       "(the demo read right), %d by the flight itself (read right, subject in view).\n\n"
+                       "| demo | demo seed | scene | cause | demo read as | footage captured as | geometric measures failed | subject hidden by the scene |\n"
+                       "|---|---|---|---|---|---|---|---|\n",
+                   failed, by_cause[static_cast<int>(imitation::FailureCause::kDemoMisread)],
+                   by_cause[static_cast<int>(imitation::FailureCause::kSceneHidSubject)], 100.0 * imitation::kSceneHidSubjectFraction,
+                   by_cause[static_cast<int>(imitation::FailureCause::kFlight)]);
+      for (const FlightRow& r : rows) {
+        const auto d = diagnosis_of(r.demo_style, r.segments);
+        if (!d || d->cause == imitation::FailureCause::kNone) continue;
+        std::fprintf(md, "| %s | %llu | %llu | %s | %s | %s | %s | %.0f %% |\n", r.demo_style.c_str(),
+                     static_cast<unsigned long long>(r.demo_seed), static_cast<unsigned long long>(r.scene_seed),
+                     imitation::to_string(d->cause), d->read_as.c_str(), d->captured_as.c_str(),
+                     d->geometric_failed.empty() ? "none" : d->geometric_failed.c_str(), 100.0 * d->hidden_by_scene);
+      }
+    }
     if (single_steps > 0) {
       std::fprintf(md, "\nScratch baseline on the single-style demos (Huang et al. 2019: the action network trained from scratch on the demo alone, same demo and scene):\n\n");
       std::fprintf(md, "| style | flights | footage classified as the demo's style | geometric judge passes |\n|---|---|---|---|\n");
@@ -624,9 +665,22 @@ int run(int argc, char** argv) {
         w.field("live_agreement", s.live_agreement);
         w.field("geometric_pass", s.geometric_pass);
         w.field("geometric", s.geometric_summary.c_str());
+        w.key("geometric_failed").begin_array();
+        for (const std::string& m : s.geometric_failed) w.value(m.c_str());
+        w.end_array();
+        w.field("hidden_by_scene", s.hidden_by_scene);
         w.end_object();
       }
       w.end_array();
+      if (const auto d = diagnosis_of(r.demo_style, r.segments)) {
+        w.key("diagnosis").begin_object();
+        w.field("cause", imitation::to_string(d->cause));
+        w.field("read_as", d->read_as.c_str());
+        w.field("captured_as", d->captured_as.c_str());
+        w.field("geometric_failed", d->geometric_failed.c_str());
+        w.field("hidden_by_scene", d->hidden_by_scene);
+        w.end_object();
+      }
       w.field("safety_final", r.safety.c_str());
       w.field("error", r.error.c_str());
       const BaselineRow& b = r.baseline;

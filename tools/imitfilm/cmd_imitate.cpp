@@ -136,6 +136,7 @@ int run(int argc, char** argv) {
       w.field("live_agreement", s.live_agreement);
       w.field("geometric_pass", s.geometric_pass);
       w.field("geometric", s.geometric_summary.c_str());
+      w.field("hidden_by_scene", s.hidden_by_scene);
       w.end_object();
     }
     w.end_array();

@@ -1,0 +1,56 @@
+#include "tools/imitation/flight_diagnosis.hpp"
+
+#include <algorithm>
+
+#include "film/style/segmenter.hpp"
+
+namespace imitfilm::imitation {
+
+namespace {
+std::string style_name(int s) { return s >= 0 ? film::to_string(static_cast<film::Style>(s)) : "none"; }
+void append(std::string& list, const std::string& item, const char* sep) {
+  if (list.find(item) != std::string::npos) return;  // measure names do not contain one another
+  list += (list.empty() ? "" : sep) + item;
+}
+}  // namespace
+
+const char* to_string(FailureCause c) {
+  switch (c) {
+    case FailureCause::kNone: return "passed";
+    case FailureCause::kDemoMisread: return "demo misread";
+    case FailureCause::kSceneHidSubject: return "subject hidden by the scene";
+    case FailureCause::kFlight: return "flight";
+  }
+  return "unknown";
+}
+
+FlightDiagnosis diagnose_single_style_flight(int true_style, const std::vector<SegmentVerdict>& segments) {
+  FlightDiagnosis d;
+  if (segments.empty()) {  // nothing flown to judge: the flight's
+    d.cause = FailureCause::kFlight;
+    d.captured_as = "none";
+    return d;
+  }
+  bool read_right = segments.size() == 1, passed = true;
+  for (const SegmentVerdict& s : segments) {
+    d.read_as += (d.read_as.empty() ? "" : " + ") + style_name(s.demo_style);
+    d.captured_as += (d.captured_as.empty() ? "" : " + ") + style_name(s.captured_style);
+    for (const std::string& m : s.geometric_failed) append(d.geometric_failed, m, ", ");
+    if (!s.geometric_pass && s.geometric_failed.empty()) append(d.geometric_failed, "not judged", ", ");
+    d.hidden_by_scene = std::max(d.hidden_by_scene, s.hidden_by_scene);
+    read_right = read_right && s.demo_style == true_style;
+    passed = passed && s.captured_style == true_style && s.geometric_pass;
+  }
+  if (passed) {
+    d.cause = FailureCause::kNone;
+  } else if (!read_right) {
+    d.cause = FailureCause::kDemoMisread;
+  } else if (d.hidden_by_scene >= kSceneHidSubjectFraction) {
+    d.cause = FailureCause::kSceneHidSubject;
+  } else {
+    d.cause = FailureCause::kFlight;
+  }
+  return d;
+}
+
+}  // namespace imitfilm::imitation
