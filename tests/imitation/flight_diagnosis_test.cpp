@@ -12,8 +12,9 @@ namespace {
 constexpr int kFlyBy = 0, kFollow = 2, kOrbiting = 3;
 
 SegmentVerdict verdict(int read, int captured, bool geometric, double hidden = 0.0,
-                       std::vector<std::string> failed = {}) {
+                       std::vector<std::string> failed = {}, double lost = 0.0) {
   SegmentVerdict v;
+  v.lost_in_view = lost;
   v.demo_style = read;
   v.captured_style = captured;
   v.geometric_pass = geometric;
@@ -39,10 +40,17 @@ TEST(FlightDiagnosis, IMT105_TheReadingThenTheSceneThenTheFlightIsNamed) {
   EXPECT_EQ(d.cause, FailureCause::kSceneHidSubject);
   EXPECT_DOUBLE_EQ(d.hidden_by_scene, 0.22);
   EXPECT_EQ(d.captured_as, "orbiting");
-  // Read right, hidden less than that: the flight.
+  // Read right, hidden less than that: the flight, unless the tracker lost the subject while it was
+  // in view in a tenth of the frames or more (the scene first where both happened).
   d = diagnose_single_style_flight(kFlyBy, {verdict(kFlyBy, kOrbiting, true, 0.05)});
   EXPECT_EQ(d.cause, FailureCause::kFlight);
   EXPECT_EQ(d.geometric_failed, "");
+  d = diagnose_single_style_flight(kFlyBy, {verdict(kFlyBy, kOrbiting, true, 0.05, {}, 0.3)});
+  EXPECT_EQ(d.cause, FailureCause::kTrackerLostSubject);
+  EXPECT_DOUBLE_EQ(d.lost_in_view, 0.3);
+  EXPECT_EQ(diagnose_single_style_flight(kFlyBy, {verdict(kFlyBy, kOrbiting, true, 0.2, {}, 0.3)}).cause,
+            FailureCause::kSceneHidSubject);
+  EXPECT_EQ(diagnose_single_style_flight(kFlyBy, {verdict(kFlyBy, kOrbiting, true, 0.0, {}, 0.09)}).cause, FailureCause::kFlight);
   // A geometric failure alone is the flight's too; a segment never reached is captured as "none",
   // judged by nothing.
   d = diagnose_single_style_flight(kFlyBy, {verdict(kFlyBy, kFlyBy, false, 0.0, {"framed_fraction", "yaw_sweep_rad"})});
@@ -54,7 +62,8 @@ TEST(FlightDiagnosis, IMT105_TheReadingThenTheSceneThenTheFlightIsNamed) {
   EXPECT_EQ(d.geometric_failed, "not judged");
   // No segments at all: nothing was flown, so not a pass, and not the reading's fault.
   EXPECT_EQ(diagnose_single_style_flight(kFlyBy, {}).cause, FailureCause::kFlight);
-  for (FailureCause c : {FailureCause::kNone, FailureCause::kDemoMisread, FailureCause::kSceneHidSubject, FailureCause::kFlight}) {
+  for (FailureCause c : {FailureCause::kNone, FailureCause::kDemoMisread, FailureCause::kSceneHidSubject,
+                         FailureCause::kTrackerLostSubject, FailureCause::kFlight}) {
     EXPECT_GT(std::string(to_string(c)).size(), 5u);
   }
 }

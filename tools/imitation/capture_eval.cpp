@@ -55,9 +55,14 @@ CaptureVerdict judge_capture(const FlightResult& flight, const film::StyleFile& 
       }
     }
     sv.frames = static_cast<int>(idx.size());
-    int hidden = 0;
-    for (std::size_t i : idx) hidden += sim::hidden_by_scene(flight.truths[i]) ? 1 : 0;
-    sv.hidden_by_scene = idx.empty() ? 0.0 : static_cast<double>(hidden) / static_cast<double>(idx.size());
+    int hidden = 0, lost = 0;
+    for (std::size_t i : idx) {
+      hidden += sim::hidden_by_scene(flight.truths[i]) ? 1 : 0;
+      lost += flight.truths[i].visible && !flight.samples[i].subject_visible ? 1 : 0;
+    }
+    const double frames_judged = static_cast<double>(std::max<std::size_t>(idx.size(), 1));
+    sv.hidden_by_scene = static_cast<double>(hidden) / frames_judged;
+    sv.lost_in_view = static_cast<double>(lost) / frames_judged;
     sv.live_agreement = sv.live_snippets > 0 ? static_cast<double>(live_agree) / sv.live_snippets : 0.0;
     if (idx.size() >= 8) {
       std::vector<sim::FrameTruth> truths;

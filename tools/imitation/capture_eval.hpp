@@ -36,6 +36,9 @@ struct SegmentVerdict {
   // building between them: sim hidden_by_scene). Not a verdict: it tells a reader of a failed flight
   // whether the scene, rather than the reading or the flying, lost the subject.
   double hidden_by_scene = 0.0;
+  // Of the same frames, those in which the subject was in view (visible in the picture) but the
+  // runtime's tracker had lost it: the flight's own loss of the subject (too small to track, say).
+  double lost_in_view = 0.0;
 };
 
 struct CaptureVerdict {

@@ -19,6 +19,7 @@ const char* to_string(FailureCause c) {
     case FailureCause::kNone: return "passed";
     case FailureCause::kDemoMisread: return "demo misread";
     case FailureCause::kSceneHidSubject: return "subject hidden by the scene";
+    case FailureCause::kTrackerLostSubject: return "tracker lost the subject in view";
     case FailureCause::kFlight: return "flight";
   }
   return "unknown";
@@ -38,6 +39,7 @@ FlightDiagnosis diagnose_single_style_flight(int true_style, const std::vector<S
     for (const std::string& m : s.geometric_failed) append(d.geometric_failed, m, ", ");
     if (!s.geometric_pass && s.geometric_failed.empty()) append(d.geometric_failed, "not judged", ", ");
     d.hidden_by_scene = std::max(d.hidden_by_scene, s.hidden_by_scene);
+    d.lost_in_view = std::max(d.lost_in_view, s.lost_in_view);
     read_right = read_right && s.demo_style == true_style;
     passed = passed && s.captured_style == true_style && s.geometric_pass;
   }
@@ -45,8 +47,10 @@ FlightDiagnosis diagnose_single_style_flight(int true_style, const std::vector<S
     d.cause = FailureCause::kNone;
   } else if (!read_right) {
     d.cause = FailureCause::kDemoMisread;
-  } else if (d.hidden_by_scene >= kSceneHidSubjectFraction) {
+  } else if (d.hidden_by_scene >= kLostSubjectFraction) {
     d.cause = FailureCause::kSceneHidSubject;
+  } else if (d.lost_in_view >= kLostSubjectFraction) {
+    d.cause = FailureCause::kTrackerLostSubject;
   } else {
     d.cause = FailureCause::kFlight;
   }

@@ -7,8 +7,11 @@
 //     or named wrong), so the reading, not the flying, is to blame;
 //   - the scene hid the subject: a building stood between camera and subject for a tenth or more of
 //     a flown segment's judged frames (sim hidden_by_scene), which no framing can undo;
-//   - the flight: the demo was read right and the subject in view, yet the footage or the
-//     trajectory is not the style.
+//   - the tracker lost the subject: read right, not hidden, but for a tenth or more of the frames
+//     the subject was in the picture and the runtime's tracker had lost it (the supervisor then
+//     hovers: DESIGN.md section 7);
+//   - the flight: the demo was read right and the subject in view and tracked, yet the footage or
+//     the trajectory is not the style.
 // A description, never a verdict: the judged result is capture_eval's alone.
 
 #include <string>
@@ -18,12 +21,13 @@
 
 namespace imitfilm::imitation {
 
-enum class FailureCause { kNone, kDemoMisread, kSceneHidSubject, kFlight };
+enum class FailureCause { kNone, kDemoMisread, kSceneHidSubject, kTrackerLostSubject, kFlight };
 const char* to_string(FailureCause c);
 
-// The share of a segment's judged frames with the subject hidden by the scene from which the scene
-// is named as the cause (below it, a short occlusion a flight should ride out).
-inline constexpr double kSceneHidSubjectFraction = 0.1;
+// The share of a segment's judged frames with the subject hidden by the scene (or lost by the
+// tracker while in view) from which that is named as the cause: below it, a short loss a flight
+// rides out.
+inline constexpr double kLostSubjectFraction = 0.1;
 
 struct FlightDiagnosis {
   FailureCause cause = FailureCause::kNone;
@@ -31,6 +35,7 @@ struct FlightDiagnosis {
   std::string captured_as;       // the flown segments' captured styles, "orbiting" ("none": not reached)
   std::string geometric_failed;  // the geometric measures that failed, over every segment, "framed_fraction"
   double hidden_by_scene = 0.0;  // the largest share over the segments (SegmentVerdict::hidden_by_scene)
+  double lost_in_view = 0.0;     // the same for SegmentVerdict::lost_in_view
 };
 
 // `true_style`: the demo's one style (sim::Style order); `segments`: the flight's verdicts, one per

@@ -406,9 +406,12 @@ int run(int argc, char** argv) {
                      r.geometric ? "pass" : "fail", r.error.empty() ? "" : ": ", r.error.c_str(), r.wall_s);
         const auto why = diagnosis_of(r.demo_style, r.segments);
         if (why && why->cause != imitation::FailureCause::kNone) {
-          std::fprintf(stderr, "    why: %s (read as %s; captured as %s; geometric: %s; subject hidden by the scene in %.0f %% of the frames)\n",
+          std::fprintf(stderr,
+                       "    why: %s (read as %s; captured as %s; geometric: %s; subject hidden by the scene in %.0f %% of the "
+                       "frames, in view and lost by the tracker in %.0f %%)\n",
                        imitation::to_string(why->cause), why->read_as.c_str(), why->captured_as.c_str(),
-                       why->geometric_failed.empty() ? "passed" : why->geometric_failed.c_str(), 100.0 * why->hidden_by_scene);
+                       why->geometric_failed.empty() ? "passed" : why->geometric_failed.c_str(), 100.0 * why->hidden_by_scene,
+                       100.0 * why->lost_in_view);
         }
         if (single_steps > 0) {
           print_segments(stderr, "baseline", r.baseline.segments);
@@ -526,8 +529,8 @@ int run(int argc, char** argv) {
       std::fprintf(md, "| %s | %d | %.2f | %.2f | %.2f | %.2f |\n", sim::to_string(st), a.n, double(a.demo_ok) / a.n,
                    double(a.classified) / a.n, double(a.geometric) / a.n, a.live / a.n);
     }
-    // Why each failed flight failed (flight_diagnosis.hpp): the reading, the scene or the flight.
-    int failed = 0, by_cause[4] = {0, 0, 0, 0};
+    // Why each failed flight failed (flight_diagnosis.hpp): the reading, the scene, the tracker or the flight.
+    int failed = 0, by_cause[5] = {0, 0, 0, 0, 0};
     for (const FlightRow& r : rows) {
       const auto d = diagnosis_of(r.demo_style, r.segments);
       if (!d || d->cause == imitation::FailureCause::kNone) continue;
@@ -536,20 +539,23 @@ int run(int argc, char** argv) {
     }
     if (failed > 0) {
       std::fprintf(md, "\n### Flights that failed, and why\n\n%d single-style flight(s) failed: %d with the demo misread (the flight imitated "
-                       "what was read), %d with the subject hidden by the scene in at least %.0f %% of a segment's judged frames "
-                       "(the demo read right), %d by the flight itself (read right, subject in view).\n\n"
-                       "| demo | demo seed | scene | cause | demo read as | footage captured as | geometric measures failed | subject hidden by the scene |\n"
-                       "|---|---|---|---|---|---|---|---|\n",
+                       "what was read), %d with the subject hidden by the scene and %d with the subject in view but lost by the "
+                       "tracker, each in at least %.0f %% of a segment's judged frames (the demo read right), %d by the flight itself "
+                       "(read right, the subject in view and tracked).\n\n"
+                       "| demo | demo seed | scene | cause | demo read as | footage captured as | geometric measures failed | subject hidden by the scene | in view, lost by the tracker |\n"
+                       "|---|---|---|---|---|---|---|---|---|\n",
                    failed, by_cause[static_cast<int>(imitation::FailureCause::kDemoMisread)],
-                   by_cause[static_cast<int>(imitation::FailureCause::kSceneHidSubject)], 100.0 * imitation::kSceneHidSubjectFraction,
+                   by_cause[static_cast<int>(imitation::FailureCause::kSceneHidSubject)],
+                   by_cause[static_cast<int>(imitation::FailureCause::kTrackerLostSubject)], 100.0 * imitation::kLostSubjectFraction,
                    by_cause[static_cast<int>(imitation::FailureCause::kFlight)]);
       for (const FlightRow& r : rows) {
         const auto d = diagnosis_of(r.demo_style, r.segments);
         if (!d || d->cause == imitation::FailureCause::kNone) continue;
-        std::fprintf(md, "| %s | %llu | %llu | %s | %s | %s | %s | %.0f %% |\n", r.demo_style.c_str(),
+        std::fprintf(md, "| %s | %llu | %llu | %s | %s | %s | %s | %.0f %% | %.0f %% |\n", r.demo_style.c_str(),
                      static_cast<unsigned long long>(r.demo_seed), static_cast<unsigned long long>(r.scene_seed),
                      imitation::to_string(d->cause), d->read_as.c_str(), d->captured_as.c_str(),
-                     d->geometric_failed.empty() ? "none" : d->geometric_failed.c_str(), 100.0 * d->hidden_by_scene);
+                     d->geometric_failed.empty() ? "none" : d->geometric_failed.c_str(), 100.0 * d->hidden_by_scene,
+                     100.0 * d->lost_in_view);
       }
     }
     if (single_steps > 0) {
@@ -669,6 +675,7 @@ int run(int argc, char** argv) {
         for (const std::string& m : s.geometric_failed) w.value(m.c_str());
         w.end_array();
         w.field("hidden_by_scene", s.hidden_by_scene);
+        w.field("lost_in_view", s.lost_in_view);
         w.end_object();
       }
       w.end_array();
@@ -679,6 +686,7 @@ int run(int argc, char** argv) {
         w.field("captured_as", d->captured_as.c_str());
         w.field("geometric_failed", d->geometric_failed.c_str());
         w.field("hidden_by_scene", d->hidden_by_scene);
+        w.field("lost_in_view", d->lost_in_view);
         w.end_object();
       }
       w.field("safety_final", r.safety.c_str());

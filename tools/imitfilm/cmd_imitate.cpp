@@ -137,6 +137,7 @@ int run(int argc, char** argv) {
       w.field("geometric_pass", s.geometric_pass);
       w.field("geometric", s.geometric_summary.c_str());
       w.field("hidden_by_scene", s.hidden_by_scene);
+      w.field("lost_in_view", s.lost_in_view);
       w.end_object();
     }
     w.end_array();
