@@ -51,18 +51,24 @@ TEST(FlightDiagnosis, IMT105_TheReadingThenTheSceneThenTheFlightIsNamed) {
   EXPECT_EQ(diagnose_single_style_flight(kFlyBy, {verdict(kFlyBy, kOrbiting, true, 0.2, {}, 0.3)}).cause,
             FailureCause::kSceneHidSubject);
   EXPECT_EQ(diagnose_single_style_flight(kFlyBy, {verdict(kFlyBy, kOrbiting, true, 0.0, {}, 0.09)}).cause, FailureCause::kFlight);
-  // A geometric failure alone is the flight's too; a segment never reached is captured as "none",
-  // judged by nothing.
+  // A geometric failure alone is the flight's too; a segment never reached (captured as "none",
+  // judged by nothing) is named so.
   d = diagnose_single_style_flight(kFlyBy, {verdict(kFlyBy, kFlyBy, false, 0.0, {"framed_fraction", "yaw_sweep_rad"})});
   EXPECT_EQ(d.cause, FailureCause::kFlight);
   EXPECT_EQ(d.geometric_failed, "framed_fraction, yaw_sweep_rad");
   d = diagnose_single_style_flight(kFlyBy, {verdict(kFlyBy, -1, false)});
-  EXPECT_EQ(d.cause, FailureCause::kFlight);
+  EXPECT_EQ(d.cause, FailureCause::kNotReached);
   EXPECT_EQ(d.captured_as, "none");
   EXPECT_EQ(d.geometric_failed, "not judged");
   // No segments at all: nothing was flown, so not a pass, and not the reading's fault.
   EXPECT_EQ(diagnose_single_style_flight(kFlyBy, {}).cause, FailureCause::kFlight);
-  for (FailureCause c : {FailureCause::kNone, FailureCause::kDemoMisread, FailureCause::kSceneHidSubject,
+  // A mixed demo's true segment: by the flown segment imitating its middle, or not reached.
+  const SegmentVerdict misnamed = verdict(kOrbiting, kOrbiting, true), flown_right = verdict(kFollow, kFollow, true);
+  EXPECT_EQ(diagnose_mixed_segment(kFlyBy, &misnamed).cause, FailureCause::kDemoMisread);
+  EXPECT_EQ(diagnose_mixed_segment(kFollow, &flown_right).cause, FailureCause::kNone);
+  EXPECT_EQ(diagnose_mixed_segment(kFollow, nullptr).cause, FailureCause::kNotReached);
+  EXPECT_EQ(diagnose_mixed_segment(kFollow, nullptr).read_as, "none");
+  for (FailureCause c : {FailureCause::kNone, FailureCause::kDemoMisread, FailureCause::kNotReached, FailureCause::kSceneHidSubject,
                          FailureCause::kTrackerLostSubject, FailureCause::kFlight}) {
     EXPECT_GT(std::string(to_string(c)).size(), 5u);
   }

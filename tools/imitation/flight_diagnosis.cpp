@@ -18,6 +18,7 @@ const char* to_string(FailureCause c) {
   switch (c) {
     case FailureCause::kNone: return "passed";
     case FailureCause::kDemoMisread: return "demo misread";
+    case FailureCause::kNotReached: return "not reached (the shot ended first)";
     case FailureCause::kSceneHidSubject: return "subject hidden by the scene";
     case FailureCause::kTrackerLostSubject: return "tracker lost the subject in view";
     case FailureCause::kFlight: return "flight";
@@ -32,7 +33,7 @@ FlightDiagnosis diagnose_single_style_flight(int true_style, const std::vector<S
     d.captured_as = "none";
     return d;
   }
-  bool read_right = segments.size() == 1, passed = true;
+  bool read_right = segments.size() == 1, passed = true, reached = true;
   for (const SegmentVerdict& s : segments) {
     d.read_as += (d.read_as.empty() ? "" : " + ") + style_name(s.demo_style);
     d.captured_as += (d.captured_as.empty() ? "" : " + ") + style_name(s.captured_style);
@@ -41,12 +42,15 @@ FlightDiagnosis diagnose_single_style_flight(int true_style, const std::vector<S
     d.hidden_by_scene = std::max(d.hidden_by_scene, s.hidden_by_scene);
     d.lost_in_view = std::max(d.lost_in_view, s.lost_in_view);
     read_right = read_right && s.demo_style == true_style;
+    reached = reached && s.captured_style >= 0;
     passed = passed && s.captured_style == true_style && s.geometric_pass;
   }
   if (passed) {
     d.cause = FailureCause::kNone;
   } else if (!read_right) {
     d.cause = FailureCause::kDemoMisread;
+  } else if (!reached) {
+    d.cause = FailureCause::kNotReached;
   } else if (d.hidden_by_scene >= kLostSubjectFraction) {
     d.cause = FailureCause::kSceneHidSubject;
   } else if (d.lost_in_view >= kLostSubjectFraction) {
@@ -54,6 +58,14 @@ FlightDiagnosis diagnose_single_style_flight(int true_style, const std::vector<S
   } else {
     d.cause = FailureCause::kFlight;
   }
+  return d;
+}
+
+FlightDiagnosis diagnose_mixed_segment(int true_style, const SegmentVerdict* flown) {
+  if (flown != nullptr) return diagnose_single_style_flight(true_style, {*flown});
+  FlightDiagnosis d;
+  d.cause = FailureCause::kNotReached;
+  d.read_as = d.captured_as = "none";
   return d;
 }
 

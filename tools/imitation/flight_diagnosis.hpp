@@ -10,6 +10,8 @@
 //   - the tracker lost the subject: read right, not hidden, but for a tenth or more of the frames
 //     the subject was in the picture and the runtime's tracker had lost it (the supervisor then
 //     hovers: DESIGN.md section 7);
+//   - not reached: the shot ended (the supervisor: DESIGN.md section 7) before the segment had
+//     frames enough to judge;
 //   - the flight: the demo was read right and the subject in view and tracked, yet the footage or
 //     the trajectory is not the style.
 // A description, never a verdict: the judged result is capture_eval's alone.
@@ -21,7 +23,7 @@
 
 namespace imitfilm::imitation {
 
-enum class FailureCause { kNone, kDemoMisread, kSceneHidSubject, kTrackerLostSubject, kFlight };
+enum class FailureCause { kNone, kDemoMisread, kNotReached, kSceneHidSubject, kTrackerLostSubject, kFlight };
 const char* to_string(FailureCause c);
 
 // The share of a segment's judged frames with the subject hidden by the scene (or lost by the
@@ -43,5 +45,10 @@ struct FlightDiagnosis {
 // every segment is captured as `true_style` and every segment passes the geometric judge; no
 // segments at all (nothing flown) is the flight's.
 FlightDiagnosis diagnose_single_style_flight(int true_style, const std::vector<SegmentVerdict>& segments);
+
+// One true segment of a mixed demo, judged as the closed loop counts it: by the flown segment that
+// imitates the demo at the true segment's middle (`flown`; its demo_style is the style read there),
+// nullptr where there is none.
+FlightDiagnosis diagnose_mixed_segment(int true_style, const SegmentVerdict* flown);
 
 }  // namespace imitfilm::imitation

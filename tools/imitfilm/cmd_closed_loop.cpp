@@ -118,6 +118,14 @@ std::optional<imitation::FlightDiagnosis> diagnosis_of(const std::string& demo_s
   return imitation::diagnose_single_style_flight(static_cast<int>(*label), segs);
 }
 
+// The flown segment that imitates true segment j of a mixed demo (the one flying the demo's
+// segment that holds j's middle): how the closed loop judges j. nullptr where there is none.
+const imitation::SegmentVerdict* flown_for(const FlightRow& r, const std::vector<imitation::SegmentVerdict>& segs, std::size_t j) {
+  std::size_t i = 0;
+  while (i + 1 < r.read_starts_s.size() && r.read_starts_s[i + 1] <= r.true_mids_s[j]) ++i;
+  return i < segs.size() ? &segs[i] : nullptr;
+}
+
 bool make_dir(const std::string& p) { return mkdir(p.c_str(), 0755) == 0 || errno == EEXIST; }
 const char* style_text(int s) { return film::to_string(static_cast<film::Style>(s)); }
 
@@ -480,9 +488,8 @@ int run(int argc, char** argv) {
     // merged into its neighbour is then judged by the neighbour's flight (and is wrong unless that
     // footage still reads as its style).
     const auto right = [&r](const std::vector<imitation::SegmentVerdict>& segs, std::size_t j) {
-      std::size_t i = 0;
-      while (i + 1 < r.read_starts_s.size() && r.read_starts_s[i + 1] <= r.true_mids_s[j]) ++i;
-      return i < segs.size() && segs[i].captured_style == r.true_styles[j];
+      const imitation::SegmentVerdict* flown = flown_for(r, segs, j);
+      return flown != nullptr && flown->captured_style == r.true_styles[j];
     };
     for (std::size_t j = 0; j < r.true_styles.size(); ++j) {
       ++seg_total;
@@ -530,7 +537,7 @@ int run(int argc, char** argv) {
                    double(a.classified) / a.n, double(a.geometric) / a.n, a.live / a.n);
     }
     // Why each failed flight failed (flight_diagnosis.hpp): the reading, the scene, the tracker or the flight.
-    int failed = 0, by_cause[5] = {0, 0, 0, 0, 0};
+    int failed = 0, by_cause[static_cast<int>(imitation::FailureCause::kFlight) + 1] = {};
     for (const FlightRow& r : rows) {
       const auto d = diagnosis_of(r.demo_style, r.segments);
       if (!d || d->cause == imitation::FailureCause::kNone) continue;
@@ -539,12 +546,13 @@ int run(int argc, char** argv) {
     }
     if (failed > 0) {
       std::fprintf(md, "\n### Flights that failed, and why\n\n%d single-style flight(s) failed: %d with the demo misread (the flight imitated "
-                       "what was read), %d with the subject hidden by the scene and %d with the subject in view but lost by the "
+                       "what was read), %d not reached, %d with the subject hidden by the scene and %d with the subject in view but lost by the "
                        "tracker, each in at least %.0f %% of a segment's judged frames (the demo read right), %d by the flight itself "
                        "(read right, the subject in view and tracked).\n\n"
                        "| demo | demo seed | scene | cause | demo read as | footage captured as | geometric measures failed | subject hidden by the scene | in view, lost by the tracker |\n"
                        "|---|---|---|---|---|---|---|---|---|\n",
                    failed, by_cause[static_cast<int>(imitation::FailureCause::kDemoMisread)],
+                   by_cause[static_cast<int>(imitation::FailureCause::kNotReached)],
                    by_cause[static_cast<int>(imitation::FailureCause::kSceneHidSubject)],
                    by_cause[static_cast<int>(imitation::FailureCause::kTrackerLostSubject)], 100.0 * imitation::kLostSubjectFraction,
                    by_cause[static_cast<int>(imitation::FailureCause::kFlight)]);
@@ -570,6 +578,22 @@ int run(int argc, char** argv) {
     }
     std::fprintf(md, "\nMixed demos: %d of %d true boundaries found within 1 s; %d of %d true segments captured in their style (judged by the flown segment imitating each one's middle).\n",
                  cuts_within_1s, cuts_total, seg_right, seg_total);
+    if (seg_right < seg_total) {
+      std::fprintf(md, "\n| mixed demo | scene | true segment | its middle (s) | cause | read there as | footage captured as | hidden by the scene | in view, lost by the tracker |\n"
+                       "|---|---|---|---|---|---|---|---|---|\n");
+      for (const FlightRow& r : rows) {
+        if (r.demo_style != "mixed") continue;
+        for (std::size_t j = 0; j < r.true_styles.size(); ++j) {
+          const imitation::SegmentVerdict* flown = flown_for(r, r.segments, j);
+          if (flown != nullptr && flown->captured_style == r.true_styles[j]) continue;
+          const imitation::FlightDiagnosis d = imitation::diagnose_mixed_segment(r.true_styles[j], flown);
+          std::fprintf(md, "| %llu | %llu | %zu: %s | %.1f | %s | %s | %s | %.0f %% | %.0f %% |\n",
+                       static_cast<unsigned long long>(r.demo_seed), static_cast<unsigned long long>(r.scene_seed), j + 1,
+                       style_text(r.true_styles[j]), r.true_mids_s[j], imitation::to_string(d.cause), d.read_as.c_str(),
+                       d.captured_as.c_str(), 100.0 * d.hidden_by_scene, 100.0 * d.lost_in_view);
+        }
+      }
+    }
     if (mixed > 0 && mixed_steps > 0) {
       std::fprintf(md, "\n## Mixed demos against the scratch baseline (paper Table 5)\n\n"
                        "The baseline flies the same demo in the same scene with, for each demo segment, an action network "
