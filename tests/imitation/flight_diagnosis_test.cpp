@@ -61,7 +61,11 @@ TEST(FlightDiagnosis, IMT105_TheReadingThenTheSceneThenTheFlightIsNamed) {
   EXPECT_EQ(d.captured_as, "none");
   EXPECT_EQ(d.geometric_failed, "not judged");
   // No segments at all: nothing was flown, so not a pass, and not the reading's fault.
-  EXPECT_EQ(diagnose_single_style_flight(kFlyBy, {}).cause, FailureCause::kFlight);
+  EXPECT_EQ(diagnose_single_style_flight(kFlyBy, {}).cause, FailureCause::kNotReached);
+  // Measures failed in several segments are listed once each, whatever their names share.
+  d = diagnose_single_style_flight(kOrbiting, {verdict(kOrbiting, kOrbiting, false, 0, {"relative_bearing_sweep_rad"}),
+                                               verdict(kOrbiting, kOrbiting, false, 0, {"bearing_sweep_rad", "relative_bearing_sweep_rad"})});
+  EXPECT_EQ(d.geometric_failed, "relative_bearing_sweep_rad, bearing_sweep_rad");
   // A mixed demo's true segment: by the flown segment imitating its middle, or not reached.
   const SegmentVerdict misnamed = verdict(kOrbiting, kOrbiting, true), flown_right = verdict(kFollow, kFollow, true);
   EXPECT_EQ(diagnose_mixed_segment(kFlyBy, &misnamed).cause, FailureCause::kDemoMisread);

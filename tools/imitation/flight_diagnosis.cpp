@@ -8,9 +8,11 @@ namespace imitfilm::imitation {
 
 namespace {
 std::string style_name(int s) { return s >= 0 ? film::to_string(static_cast<film::Style>(s)) : "none"; }
-void append(std::string& list, const std::string& item, const char* sep) {
-  if (list.find(item) != std::string::npos) return;  // measure names do not contain one another
-  list += (list.empty() ? "" : sep) + item;
+// Adds `item` to the comma-separated `list` unless it is one of its items already.
+void add_once(std::vector<std::string>& seen, std::string& list, const std::string& item) {
+  if (std::find(seen.begin(), seen.end(), item) != seen.end()) return;
+  seen.push_back(item);
+  list += (list.empty() ? "" : ", ") + item;
 }
 }  // namespace
 
@@ -28,17 +30,18 @@ const char* to_string(FailureCause c) {
 
 FlightDiagnosis diagnose_single_style_flight(int true_style, const std::vector<SegmentVerdict>& segments) {
   FlightDiagnosis d;
-  if (segments.empty()) {  // nothing flown to judge: the flight's
-    d.cause = FailureCause::kFlight;
-    d.captured_as = "none";
+  if (segments.empty()) {  // nothing flown to judge
+    d.cause = FailureCause::kNotReached;
+    d.read_as = d.captured_as = "none";
     return d;
   }
+  std::vector<std::string> failed;
   bool read_right = segments.size() == 1, passed = true, reached = true;
   for (const SegmentVerdict& s : segments) {
     d.read_as += (d.read_as.empty() ? "" : " + ") + style_name(s.demo_style);
     d.captured_as += (d.captured_as.empty() ? "" : " + ") + style_name(s.captured_style);
-    for (const std::string& m : s.geometric_failed) append(d.geometric_failed, m, ", ");
-    if (!s.geometric_pass && s.geometric_failed.empty()) append(d.geometric_failed, "not judged", ", ");
+    for (const std::string& m : s.geometric_failed) add_once(failed, d.geometric_failed, m);
+    if (!s.geometric_pass && s.geometric_failed.empty()) add_once(failed, d.geometric_failed, "not judged");
     d.hidden_by_scene = std::max(d.hidden_by_scene, s.hidden_by_scene);
     d.lost_in_view = std::max(d.lost_in_view, s.lost_in_view);
     read_right = read_right && s.demo_style == true_style;
@@ -62,11 +65,8 @@ FlightDiagnosis diagnose_single_style_flight(int true_style, const std::vector<S
 }
 
 FlightDiagnosis diagnose_mixed_segment(int true_style, const SegmentVerdict* flown) {
-  if (flown != nullptr) return diagnose_single_style_flight(true_style, {*flown});
-  FlightDiagnosis d;
-  d.cause = FailureCause::kNotReached;
-  d.read_as = d.captured_as = "none";
-  return d;
+  if (flown == nullptr) return diagnose_single_style_flight(true_style, {});
+  return diagnose_single_style_flight(true_style, {*flown});
 }
 
 }  // namespace imitfilm::imitation

@@ -43,7 +43,7 @@ struct FlightDiagnosis {
 // `true_style`: the demo's one style (sim::Style order); `segments`: the flight's verdicts, one per
 // segment of the demo as read (their demo_style is the style read). Passed means the footage of
 // every segment is captured as `true_style` and every segment passes the geometric judge; no
-// segments at all (nothing flown) is the flight's.
+// segments at all (nothing flown) is not reached.
 FlightDiagnosis diagnose_single_style_flight(int true_style, const std::vector<SegmentVerdict>& segments);
 
 // One true segment of a mixed demo, judged as the closed loop counts it: by the flown segment that
