@@ -35,7 +35,7 @@ FlightReport sample_report() {
   }
   r.captured = r.demo;
   r.demo_cuts = {{2.5}};
-  r.segments = {{3, 0.0, 2.5, 3, 0.92}, {0, 2.5, 2.5, 4, 0.25}};
+  r.segments = {{3, 0.0, 2.5, 3, 0.92, "pass", 0.0, 0.0}, {0, 2.5, 2.5, 4, 0.25, "fail: framed_fraction", 0.22, 0.05}};
   r.drone = {{0, 1, 2, 3}, {0, 1, 0, -1}};
   r.subject = {{0, 0.5, 1, 1.5}, {0, 0, 0, 0}};
   r.actions.t_s = {0, 0.1, 0.2};
@@ -77,6 +77,11 @@ TEST(ReportHtml, WritesThePageWithFactsSegmentsPlotsAndFiles) {  // REP-007
                       "<td class=\"num\">25 %</td><td class=\"fail\">"),
             std::string::npos);
   EXPECT_NE(html.find("1 of 2 segments"), std::string::npos);
+  // Beside each verdict: the geometric judge and how much of the segment the subject was lost.
+  EXPECT_NE(html.find("&#10004; pass</td><td>pass</td><td class=\"num\">0 %</td><td class=\"num\">0 %</td></tr>"),
+            std::string::npos);
+  EXPECT_NE(html.find("&#10008; fail</td><td>fail: framed_fraction</td><td class=\"num\">22 %</td><td class=\"num\">5 %</td></tr>"),
+            std::string::npos);
 
   // The four plots: linked, written, decodable.
   for (const char* png : {"probabilities_demo.png", "probabilities_flight.png", "topdown.png", "actions.png"}) {

@@ -83,6 +83,10 @@ WrittenFiles write_flight_outputs(const std::string& dir, const std::string& tit
     row.duration_s = sv.duration_s;
     row.captured_style = sv.captured_style;
     row.agreement = sv.agreement;
+    for (const std::string& m : sv.geometric_failed) row.geometric += (row.geometric.empty() ? "fail: " : ", ") + m;
+    if (sv.geometric_pass) row.geometric = "pass";
+    row.hidden_by_scene = sv.hidden_by_scene;
+    row.lost_in_view = sv.lost_in_view;
     rep.segments.push_back(row);
   }
   for (const FlightSample& s : flight.samples) {

@@ -27,6 +27,11 @@ struct SegmentRow {
   double start_s = 0, duration_s = 0;
   int captured_style = -1;
   double agreement = 0;  // fraction of the segment's snippets classified as demo_style
+  // Beside the verdict, for a reader of a failed flight (tools/imitation capture_eval): the
+  // geometric judge ("pass", or the measures that failed), and the shares of the segment's frames
+  // in which the scene hid the subject and in which it was in view but lost by the tracker.
+  std::string geometric;
+  double hidden_by_scene = 0, lost_in_view = 0;
 };
 
 struct PathXY {

@@ -76,7 +76,8 @@ std::string page(const FlightReport& r, const fs::path& dir) {
   h << "<h2>Segments</h2>\n<p>" << passed << " of " << r.segments.size()
     << " segments captured in the demo's style (pass: the captured style equals the demo style).</p>\n";
   h << "<table class=\"segments\">\n<tr><th>#</th><th>demo style</th><th>start (s)</th><th>duration (s)</th>"
-       "<th>captured style</th><th>agreement</th><th>result</th></tr>\n";
+       "<th>captured style</th><th>agreement</th><th>result</th><th>geometric judge</th><th>subject hidden by the scene</th>"
+       "<th>in view, lost by the tracker</th></tr>\n";
   for (std::size_t i = 0; i < r.segments.size(); ++i) {
     const SegmentRow& s = r.segments[i];
     const bool pass = s.captured_style == s.demo_style;
@@ -84,7 +85,10 @@ std::string page(const FlightReport& r, const fs::path& dir) {
     h << "<tr class=\"segment\"><td class=\"num\">" << i + 1 << "</td><td>" << html_escape(style_name(s.demo_style))
       << "</td><td class=\"num\">" << fixed(s.start_s, 2) << "</td><td class=\"num\">" << fixed(s.duration_s, 2)
       << "</td><td>" << html_escape(captured) << "</td><td class=\"num\">" << fixed(s.agreement * 100.0, 0)
-      << " %</td><td class=\"" << (pass ? "pass\">&#10004; pass" : "fail\">&#10008; fail") << "</td></tr>\n";
+      << " %</td><td class=\"" << (pass ? "pass\">&#10004; pass" : "fail\">&#10008; fail") << "</td><td>"
+      << html_escape(s.geometric.empty() ? "not judged" : s.geometric) << "</td><td class=\"num\">"
+      << fixed(s.hidden_by_scene * 100.0, 0) << " %</td><td class=\"num\">" << fixed(s.lost_in_view * 100.0, 0)
+      << " %</td></tr>\n";
   }
   h << "</table>\n";
 
