@@ -545,7 +545,8 @@ int run(int argc, char** argv) {
       ++by_cause[static_cast<int>(d->cause)];
     }
     if (failed > 0) {
-      std::fprintf(md, "\n### Flights that failed, and why\n\n%d single-style flight(s) failed: %d with the demo misread (the flight imitated "
+      std::fprintf(md, "\n### Flights that failed, and why\n\n%d single-style flight(s) failed (their footage read as another style, or the "
+                       "geometric judge failed them): %d with the demo misread (the flight imitated "
                        "what was read), %d not reached, %d with the subject hidden by the scene and %d with the subject in view but lost by the "
                        "tracker, each in at least %.0f %% of a segment's judged frames (the demo read right), %d by the flight itself "
                        "(read right, the subject in view and tracked).\n\n"
