@@ -56,7 +56,8 @@ struct ScratchResult {
 
 // Everything for one segment: tuples, training from random init, calibration on the segment,
 // quantisation, the blob. `models_digest` names the encoders and style network the network will fly
-// with (their models/nets style_models_digest: the style file's model digest; film/app checks it). Fails (ok false, error says why) for a segment of fewer than 2 snippets.
+// with (their models/nets style_models_digest: the style file's model digest; film/app checks it).
+// Fails (ok false, error says why) for a segment of fewer than 2 snippets.
 ScratchResult train_scratch_segment(const nets::FloatModels& shipped, std::uint64_t models_digest,
                                     const features::ClipFeatures& demo, int s0, int s1, const ScratchConfig& cfg);
 

@@ -1,5 +1,6 @@
-// IMT-105: why a single-style closed-loop flight failed (tools/imitation/flight_diagnosis.hpp), on
-// hand-made verdicts: the reading is blamed first, then the scene, then the flight.
+// IMT-105: why a single-style closed-loop flight (or a mixed demo's segment) failed
+// (tools/imitation/flight_diagnosis.hpp), on hand-made verdicts: the reading is named first, then a
+// segment never reached, the scene, the tracker, and the flight last.
 #include <gtest/gtest.h>
 
 #include <vector>
