@@ -8,6 +8,7 @@
 #include "hal/dji/wire.hpp"
 #include "models/nets/quant_blob.hpp"
 #include "models/weights/shipped.hpp"
+#include "rt/crc32.hpp"
 
 namespace imitfilm::film::app {
 
@@ -54,6 +55,10 @@ const char* to_string(ActionOverrideStatus s) {
     case ActionOverrideStatus::kOtherModels:
       return "an override action network was made for other encoders or another style network than the models flown (digest differs)";
     case ActionOverrideStatus::kLayerRefused: return "an override action network's layers were refused by the integer runtime";
+    case ActionOverrideStatus::kNotGiven:
+      return "the log was flown with substitute action networks (the scratch baseline) and none are set for its replay";
+    case ActionOverrideStatus::kNotTheFlown:
+      return "the substitute action networks set are not the ones the log was flown with (count or CRC-32 differs)";
   }
   return "unknown";
 }
@@ -186,6 +191,20 @@ ActionOverrideStatus FilmApp::configure_override(const ActionNetOverride& o, std
   return ActionOverrideStatus::kOk;
 }
 
+namespace {
+// Whether `o` is the set of blobs `c` names (FilmConfig::action_override_crc), in order.
+ActionOverrideStatus same_as_named(const FilmConfig& c, const ActionNetOverride* o) {
+  if (o == nullptr) return ActionOverrideStatus::kNotGiven;
+  if (o->count != c.action_override_count || o->count > kMaxSegments) return ActionOverrideStatus::kNotTheFlown;
+  for (std::size_t i = 0; i < o->count; ++i) {
+    if (o->blob[i] == nullptr || rt::crc32(o->blob[i], o->size[i]) != c.action_override_crc[i]) {
+      return ActionOverrideStatus::kNotTheFlown;
+    }
+  }
+  return ActionOverrideStatus::kOk;
+}
+}  // namespace
+
 FilmAppStatus FilmApp::setup(const FilmConfig& config) {
   if (schedule_ == nullptr || schedule_->n_tasks != kFilmTaskCount) return FilmAppStatus::kScheduleMismatch;
   for (std::size_t i = 0; i < kFilmTaskCount; ++i) {
@@ -221,6 +240,18 @@ FilmAppStatus FilmApp::setup(const FilmConfig& config) {
   if (action_override_ != nullptr) {
     override_status_ = configure_override(*action_override_, candidate_style.n_segments, networks_digest);
     if (override_status_ != ActionOverrideStatus::kOk) return FilmAppStatus::kActionOverrideRefused;
+  }
+  if (candidate.action_override_count > 0) {
+    // A configuration that names substitute networks (a log flown with them) flies only with them.
+    override_status_ = same_as_named(candidate, action_override_);
+    if (override_status_ != ActionOverrideStatus::kOk) return FilmAppStatus::kActionOverrideRefused;
+  }
+  // The log's config record names what this flight flies: the override's blobs, or none.
+  candidate.action_override_count = action_override_ != nullptr ? action_override_->count : 0;
+  for (std::size_t i = 0; i < kMaxSegments; ++i) {
+    candidate.action_override_crc[i] = i < candidate.action_override_count
+                                           ? rt::crc32(action_override_->blob[i], action_override_->size[i])
+                                           : 0u;
   }
   config_ = candidate;
   style_ = candidate_style;
@@ -261,6 +292,14 @@ bool FilmApp::configure_for_replay(const std::uint8_t* config, std::size_t size,
   camera_.set_live(nullptr);
   can_.set_live(nullptr);
   const FilmAppStatus s = setup(c);
+  if (s == FilmAppStatus::kActionOverrideRefused) {
+    // Not the networks the log names, or none set: that alone is the reason. A blob refused: which way.
+    const bool named = override_status_ == ActionOverrideStatus::kNotGiven ||
+                       override_status_ == ActionOverrideStatus::kNotTheFlown;
+    std::snprintf(error, error_size, "the film app cannot replay this log: %s%s",
+                  named ? "" : "substitute action networks refused: ", to_string(override_status_));
+    return false;
+  }
   if (s != FilmAppStatus::kOk) {
     std::snprintf(error, error_size, "the film app cannot replay this log: %s", to_string(s));
     return false;

@@ -100,8 +100,9 @@ const char* to_string(FilmAppStatus s);
 // feature, so one made for a sibling set trained on the same data is refused; a whole models blob
 // is named by its own encoders and style network) and its layers must pass kernels/qnn;
 // configure() copies what it needs, the bytes need to live only until then.
-// Not part of the flight log's config record (an action network is ~41 KB, the record at most
-// 4 KiB): a log flown with one replays only with the same override set (film/app/README.md).
+// The networks themselves are not in the flight log (an action network is ~41 KB, the config
+// record at most 4 KiB), but their blobs' CRC-32s are (FilmConfig::action_override_crc): a log
+// flown with an override replays only with the same blobs set, and says so without them.
 struct ActionNetOverride {
   const std::uint8_t* blob[kMaxSegments] = {};
   std::size_t size[kMaxSegments] = {};
@@ -113,6 +114,8 @@ enum class ActionOverrideStatus : std::uint8_t {
   kBadBlob,       // a blob is missing, damaged or not an action network (action_override_blob_status())
   kOtherModels,   // a blob was made for other encoders / style network (its digest is not theirs)
   kLayerRefused,  // a blob's layers were refused by the integer runtime (IntActionNet::configure)
+  kNotGiven,      // the configuration (a log's) names substitute networks and none are set (FAPP-052)
+  kNotTheFlown,   // the networks set are not the ones the configuration names (count or CRC-32 differs)
 };
 const char* to_string(ActionOverrideStatus s);
 

@@ -41,6 +41,7 @@ FilmConfigStatus validate(const FilmConfig& c, StyleFileStatus* style_status) {
     return FilmConfigStatus::kBadValue;
   }
   if (!(c.subject_height_m >= 1.0 && c.subject_height_m <= 2.5)) return FilmConfigStatus::kBadValue;
+  if (c.action_override_count > kMaxSegments) return FilmConfigStatus::kBadValue;
   if (!(c.framing_gain >= 0.0 && c.framing_gain <= 1.0)) return FilmConfigStatus::kBadValue;
   if (!(c.framing_dead_band_rad >= 0.0 && c.framing_dead_band_rad <= 1.0)) return FilmConfigStatus::kBadValue;
   if (c.has_first_box) {
@@ -60,10 +61,11 @@ FilmConfigStatus validate(const FilmConfig& c, StyleFileStatus* style_status) {
 FilmConfigStatus encode_film_config(const FilmConfig& c, std::uint8_t* out, std::size_t capacity, std::size_t& size) {
   const FilmConfigStatus v = validate(c);
   if (v != FilmConfigStatus::kOk) return v;
-  const std::size_t n = kFilmConfigHeaderBytes + c.style_file_size;
+  const std::size_t k = c.action_override_count;
+  const std::size_t n = kFilmConfigHeaderBytes + c.style_file_size + (k > 0 ? 1 + 4 * k : 0);
   if (capacity < n) return FilmConfigStatus::kBufferTooSmall;
   std::memcpy(out, kMagic, 4);
-  put_u16(out + 4, kFilmConfigVersion);
+  put_u16(out + 4, k > 0 ? kFilmConfigVersionWithOverride : kFilmConfigVersion);
   put_u16(out + 6, static_cast<std::uint16_t>(c.style_file_size));
   put_f32(out + 8, static_cast<float>(c.intrinsics.fx_px));
   put_f32(out + 12, static_cast<float>(c.intrinsics.fy_px));
@@ -81,6 +83,11 @@ FilmConfigStatus encode_film_config(const FilmConfig& c, std::uint8_t* out, std:
   put_u32(out + 57, c.inject_every);
   put_u32(out + 61, c.inject_cost_us);
   std::memcpy(out + kFilmConfigHeaderBytes, c.style_file, c.style_file_size);
+  if (k > 0) {
+    std::uint8_t* o = out + kFilmConfigHeaderBytes + c.style_file_size;
+    put_u8(o, static_cast<std::uint8_t>(k));
+    for (std::size_t i = 0; i < k; ++i) put_u32(o + 1 + 4 * i, c.action_override_crc[i]);
+  }
   size = n;
   return FilmConfigStatus::kOk;
 }
@@ -88,10 +95,21 @@ FilmConfigStatus encode_film_config(const FilmConfig& c, std::uint8_t* out, std:
 FilmConfigStatus decode_film_config(const std::uint8_t* data, std::size_t size, FilmConfig& c) {
   if (data == nullptr || size < kFilmConfigHeaderBytes) return FilmConfigStatus::kTooShort;
   if (std::memcmp(data, kMagic, 4) != 0) return FilmConfigStatus::kBadMagic;
-  if (get_u16(data + 4) != kFilmConfigVersion) return FilmConfigStatus::kVersionMismatch;
+  const std::uint16_t version = get_u16(data + 4);
+  if (version != kFilmConfigVersion && version != kFilmConfigVersionWithOverride) {
+    return FilmConfigStatus::kVersionMismatch;
+  }
   const std::size_t n_style = get_u16(data + 6);
   if (n_style == 0 || n_style > kMaxStyleFileBytes) return FilmConfigStatus::kBadStyleFile;
-  if (size != kFilmConfigHeaderBytes + n_style) return FilmConfigStatus::kTooShort;
+  std::size_t n_override = 0;
+  if (version == kFilmConfigVersionWithOverride) {
+    if (size < kFilmConfigHeaderBytes + n_style + 1) return FilmConfigStatus::kTooShort;
+    n_override = get_u8(data + kFilmConfigHeaderBytes + n_style);
+    if (n_override == 0 || n_override > kMaxSegments) return FilmConfigStatus::kBadValue;
+  }
+  if (size != kFilmConfigHeaderBytes + n_style + (n_override > 0 ? 1 + 4 * n_override : 0)) {
+    return FilmConfigStatus::kTooShort;
+  }
   static FilmConfig d;  // large (the style file): static, init only
   d = FilmConfig{};
   d.intrinsics.fx_px = get_f32(data + 8);
@@ -110,6 +128,10 @@ FilmConfigStatus decode_film_config(const std::uint8_t* data, std::size_t size, 
   d.inject_cost_us = get_u32(data + 61);
   std::memcpy(d.style_file, data + kFilmConfigHeaderBytes, n_style);
   d.style_file_size = n_style;
+  d.action_override_count = n_override;
+  for (std::size_t i = 0; i < n_override; ++i) {
+    d.action_override_crc[i] = get_u32(data + kFilmConfigHeaderBytes + n_style + 1 + 4 * i);
+  }
   const FilmConfigStatus v = validate(d);
   if (v != FilmConfigStatus::kOk) return v;
   c = d;

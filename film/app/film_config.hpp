@@ -13,6 +13,10 @@
 //  45  f32    framing gain (0..1), f32 framing dead band rad
 //  53  u32    vision overrun injection: task index (0xFFFFFFFF none), every N jobs, cost us
 //  65  u8[n]  the style file, exactly as `imitfilm style --out` wrote it (its own CRC inside)
+// Version 2 only (a flight with substitute action networks, FilmApp::set_action_override):
+//  65+n u8    k, the substitute networks flown (1..kMaxSegments)
+//  66+n u32xk the CRC-32 of each one's blob, in order
+// A flight with the shipped action network writes version 1, byte for byte as before version 2.
 
 #include <cstddef>
 #include <cstdint>
@@ -24,8 +28,9 @@
 namespace imitfilm::film::app {
 
 inline constexpr std::uint16_t kFilmConfigVersion = 1;
+inline constexpr std::uint16_t kFilmConfigVersionWithOverride = 2;
 inline constexpr std::size_t kFilmConfigHeaderBytes = 65;
-inline constexpr std::size_t kMaxFilmConfigBytes = kFilmConfigHeaderBytes + kMaxStyleFileBytes;
+inline constexpr std::size_t kMaxFilmConfigBytes = kFilmConfigHeaderBytes + kMaxStyleFileBytes + 1 + 4 * kMaxSegments;
 
 struct FilmConfig {
   Intrinsics intrinsics{373.0, 373.0, 320.0, 240.0, 640, 480};
@@ -44,6 +49,11 @@ struct FilmConfig {
   // The style file (decoded at configure time).
   std::uint8_t style_file[kMaxStyleFileBytes] = {};
   std::size_t style_file_size = 0;
+  // The substitute action networks the flight flies, by the CRC-32 of their blobs (0: the shipped
+  // network). FilmApp fills these in from its action override; a configuration that names some
+  // (a replayed log's) flies only with those very blobs set (FAPP-052).
+  std::size_t action_override_count = 0;
+  std::uint32_t action_override_crc[kMaxSegments] = {};
 };
 
 enum class FilmConfigStatus : std::uint8_t {

@@ -4,11 +4,13 @@
 // configure_for_replay, and garbage is refused with a message. FAPP-034: substitute action networks
 // (ActionNetOverride) are checked at configure time; a bad one is refused with a status that says why.
 // FAPP-051: other models in place of the shipped ones (ModelsOverride), checked the same way.
+// FAPP-052: the config record names the substitute networks flown, and a replay needs them.
 #include <gtest/gtest.h>
 
 #include <array>
 #include <cstring>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "boards/host-sim/board.hpp"
@@ -16,6 +18,7 @@
 #include "film_app_test_util.hpp"
 #include "models/nets/quant_blob.hpp"
 #include "models/weights/shipped.hpp"
+#include "rt/crc32.hpp"
 #include "rt/log_reader.hpp"
 #include "rt/log_writer.hpp"
 #include "rt/virtual_executor.hpp"
@@ -394,6 +397,73 @@ TEST_F(FilmAppTest, FAPP034_BadActionNetworkOverrideIsRefusedAndSaysWhy) {
   app().set_action_override(nullptr);
   EXPECT_EQ(app().configure(valid_config(), FilmDevices{}), FilmAppStatus::kOk);
   EXPECT_FALSE(app().action_overridden());
+}
+
+// FAPP-052: a flight with substitute action networks names their blobs (CRC-32) in its config
+// record (version 2); one without keeps version 1, byte for byte; a record that names some replays
+// only with those very blobs set, and says which way it cannot.
+TEST_F(FilmAppTest, FAPP052_TheConfigRecordNamesTheSubstituteNetworksFlown) {
+  const std::vector<std::uint8_t> good = action_blob(shipped_digest());
+  const std::vector<std::uint8_t> whole_shipped = models_blob(shipped_data_digest());
+  ActionNetOverride o;
+  o.count = 2;
+  o.blob[0] = good.data();
+  o.size[0] = good.size();
+  o.blob[1] = whole_shipped.data();
+  o.size[1] = whole_shipped.size();
+  app().set_action_override(&o);
+  ASSERT_EQ(app().configure(valid_config(), FilmDevices{}), FilmAppStatus::kOk);
+  std::vector<std::uint8_t> rec(kMaxFilmConfigBytes);
+  rec.resize(app().write_config(rec.data(), rec.size()));
+  const std::size_t n_style = valid_config().style_file_size;
+  ASSERT_EQ(rec.size(), kFilmConfigHeaderBytes + n_style + 1 + 4 * 2);
+  EXPECT_EQ(rec[4] | (rec[5] << 8), kFilmConfigVersionWithOverride);
+  static FilmConfig named;  // large: static
+  ASSERT_EQ(decode_film_config(rec.data(), rec.size(), named), FilmConfigStatus::kOk);
+  EXPECT_EQ(named.action_override_count, 2u);
+  EXPECT_EQ(named.action_override_crc[0], rt::crc32(good.data(), good.size()));
+  EXPECT_EQ(named.action_override_crc[1], rt::crc32(whole_shipped.data(), whole_shipped.size()));
+  // With the same blobs it replays; with them the other way round, one of them, or none, it does not.
+  char err[256] = "";
+  EXPECT_TRUE(app().configure_for_replay(rec.data(), rec.size(), err, sizeof err)) << err;
+  std::swap(o.blob[0], o.blob[1]);
+  std::swap(o.size[0], o.size[1]);
+  EXPECT_FALSE(app().configure_for_replay(rec.data(), rec.size(), err, sizeof err));
+  EXPECT_EQ(app().action_override_status(), ActionOverrideStatus::kNotTheFlown);
+  EXPECT_NE(std::string(err).find("not the ones the log was flown with"), std::string::npos) << err;
+  o.count = 1;
+  EXPECT_FALSE(app().configure_for_replay(rec.data(), rec.size(), err, sizeof err));
+  EXPECT_EQ(app().action_override_status(), ActionOverrideStatus::kNotTheFlown);
+  app().set_action_override(nullptr);
+  EXPECT_FALSE(app().configure_for_replay(rec.data(), rec.size(), err, sizeof err));
+  EXPECT_EQ(app().action_override_status(), ActionOverrideStatus::kNotGiven);
+  EXPECT_NE(std::string(err).find("flown with substitute action networks"), std::string::npos) << err;
+  // The shipped network again: version 1, exactly the plain configuration's encoding.
+  ASSERT_EQ(app().configure(valid_config(), FilmDevices{}), FilmAppStatus::kOk);
+  std::vector<std::uint8_t> plain(kMaxFilmConfigBytes);
+  plain.resize(app().write_config(plain.data(), plain.size()));
+  std::vector<std::uint8_t> direct(kMaxFilmConfigBytes);
+  std::size_t dn = 0;
+  ASSERT_EQ(encode_film_config(valid_config(), direct.data(), direct.size(), dn), FilmConfigStatus::kOk);
+  direct.resize(dn);
+  EXPECT_EQ(plain, direct);
+  EXPECT_EQ(plain[4] | (plain[5] << 8), kFilmConfigVersion);
+  // Damaged version-2 records: a count of 0 or over kMaxSegments, or bytes missing or extra.
+  std::vector<std::uint8_t> bad = rec;
+  bad[kFilmConfigHeaderBytes + n_style] = 0;
+  EXPECT_EQ(decode_film_config(bad.data(), bad.size(), named), FilmConfigStatus::kBadValue);
+  bad[kFilmConfigHeaderBytes + n_style] = static_cast<std::uint8_t>(kMaxSegments + 1);
+  EXPECT_EQ(decode_film_config(bad.data(), bad.size(), named), FilmConfigStatus::kBadValue);
+  EXPECT_EQ(decode_film_config(rec.data(), rec.size() - 1, named), FilmConfigStatus::kTooShort);
+  EXPECT_EQ(decode_film_config(rec.data(), kFilmConfigHeaderBytes + n_style, named), FilmConfigStatus::kTooShort);
+  bad = rec;
+  bad.push_back(0);
+  EXPECT_EQ(decode_film_config(bad.data(), bad.size(), named), FilmConfigStatus::kTooShort);
+  // A configuration may not name more networks than there are segments of a style file.
+  static FilmConfig too_many;
+  too_many = valid_config();
+  too_many.action_override_count = kMaxSegments + 1;
+  EXPECT_EQ(validate(too_many), FilmConfigStatus::kBadValue);
 }
 
 TEST_F(FilmAppTest, FAPP051_OtherModelsFlyInPlaceOfTheShippedOnesAndBadOnesAreRefused) {

@@ -37,7 +37,9 @@ bool same(const FilmConfig& a, const FilmConfig& b) {
          bits(a.first_box.w) == bits(b.first_box.w) && bits(a.first_box.h) == bits(b.first_box.h) &&
          a.framing_gain == b.framing_gain && a.framing_dead_band_rad == b.framing_dead_band_rad &&
          a.inject_task == b.inject_task && a.inject_every == b.inject_every && a.inject_cost_us == b.inject_cost_us &&
-         a.style_file_size == b.style_file_size && std::memcmp(a.style_file, b.style_file, sizeof a.style_file) == 0;
+         a.style_file_size == b.style_file_size && std::memcmp(a.style_file, b.style_file, sizeof a.style_file) == 0 &&
+         a.action_override_count == b.action_override_count &&
+         std::memcmp(a.action_override_crc, b.action_override_crc, sizeof a.action_override_crc) == 0;
 }
 
 std::vector<std::uint8_t> encode(const FilmConfig& c) {
@@ -111,12 +113,23 @@ TEST_F(FilmConfigCodec, FAPP001_RoundTripWithoutFirstBoxAndWithTheLargestStyleFi
   config_.inject_task = 0xFFFFFFFFu;
   config_.inject_every = 0;
   const std::vector<std::uint8_t> a = encode(config_);
-  EXPECT_EQ(a.size(), kMaxFilmConfigBytes);
+  EXPECT_EQ(a.size(), kMaxFilmConfigBytes - 1 - 4 * kMaxSegments);  // version 1: no substitute networks
   FilmConfig d;
   ASSERT_EQ(decode_film_config(a.data(), a.size(), d), FilmConfigStatus::kOk);
   EXPECT_FALSE(d.has_first_box);
   EXPECT_EQ(d.inject_task, 0xFFFFFFFFu);
   EXPECT_EQ(encode(d), a);
+  // The largest record: a substitute action network for every segment (version 2, FAPP-052).
+  config_.action_override_count = kMaxSegments;
+  for (std::size_t i = 0; i < kMaxSegments; ++i) {
+    config_.action_override_crc[i] = 0x9E3779B9u * static_cast<std::uint32_t>(i + 1);
+  }
+  const std::vector<std::uint8_t> largest = encode(config_);
+  EXPECT_EQ(largest.size(), kMaxFilmConfigBytes);
+  FilmConfig e;
+  ASSERT_EQ(decode_film_config(largest.data(), largest.size(), e), FilmConfigStatus::kOk);
+  EXPECT_TRUE(same(e, config_));
+  EXPECT_EQ(encode(e), largest);
 }
 
 TEST_F(FilmConfigCodec, FAPP002_TruncatedOrOverlongRecordsAreRefused) {
@@ -142,7 +155,7 @@ TEST_F(FilmConfigCodec, FAPP002_BadMagicAndOtherVersionAreRefused) {
     b[i] ^= 0x20;
     EXPECT_EQ(decode_film_config(b.data(), b.size(), out), FilmConfigStatus::kBadMagic) << "byte " << i;
   }
-  for (std::uint16_t v : {std::uint16_t{0}, std::uint16_t{kFilmConfigVersion + 1}, std::uint16_t{0xFFFF}}) {
+  for (std::uint16_t v : {std::uint16_t{0}, std::uint16_t{kFilmConfigVersionWithOverride + 1}, std::uint16_t{0xFFFF}}) {
     std::vector<std::uint8_t> b = a;
     b[4] = static_cast<std::uint8_t>(v & 0xFF);
     b[5] = static_cast<std::uint8_t>(v >> 8);

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # IMT-060..IMT-062: `imitfilm replay --action-override` replays a flight flown with substitute action
 # networks (closed-loop's scratch baseline): with the blobs it flew, 0 mismatches and exit 0; without
-# them, mismatches and exit 1; a missing file, a blob that is not an action network, an empty name, or
-# a log of another app: exit 2 with a message that names the problem.
+# them, exit 2 and a message that says how to replay it (the log names them by CRC-32, FAPP-052); a
+# missing file, a blob that is not an action network, an empty name, or a log of another app: exit 2
+# with a message that names the problem.
 # Run by ctest as: cli_replay_override_test.sh <imitfilm binary> <work folder>
 set -u
 IMITFILM="$1"
@@ -35,8 +36,9 @@ B="$WORK/cl/orbiting_0/baseline"
 
 # IMT-060: with the networks it flew, the baseline flight replays exactly.
 expect 0 "mismatches 0," "$B/flight.log" --action-override "$B/scratch_segment0.imfb"
-# IMT-061: without them it does not (the log does not carry them), and says where it differs.
-expect 1 "first mismatch" "$B/flight.log"
+# IMT-061: without them it is refused before any output (the log names the blobs it flew), and says
+# how to replay it.
+expect 2 "replay it with --action-override" "$B/flight.log"
 # IMT-062: bad --action-override values are refused before anything is replayed.
 expect 2 "cannot read action network" "$B/flight.log" --action-override "$B/none.imfb"
 expect 2 "--action-override refused" "$B/flight.log" --action-override "$B/flight.log"

@@ -1,8 +1,9 @@
 // IMT-040..IMT-042: the scratch baseline of `imitfilm closed-loop` (tools/imitation/README.md): an
 // action network trained from scratch on the demo alone (models/trainer/scratch.hpp) flies in closed
 // loop through film::app::ActionNetOverride, with the shipped encoders and style network; its log
-// replays exactly with the same override (and not without it: the log does not carry it); and the
-// override path itself changes nothing when it is handed the shipped action network.
+// replays exactly with the same override, and without it or with other networks is refused with
+// the reason (the log names the blobs it flew by their CRC-32s, FAPP-052); and the override path
+// itself changes nothing when it is handed the shipped action network.
 
 #include <gtest/gtest.h>
 
@@ -75,15 +76,21 @@ TEST_F(ImitationScratchBaseline, ScratchNetworkFliesAndItsLogReplaysWithIt) {  /
   const testing::SetpointScan scan = testing::scan_setpoints(*dir_ + "/scratch.log");
   EXPECT_TRUE(scan.error.empty()) << scan.error;
   EXPECT_EQ(scan.out_of_limits, 0u) << scan.first_bad;
-  // Replay with the same networks: every output again. Without them: the shipped network answers,
-  // so the log does not replay (it does not carry the override; film/app/README.md).
+  // Replay with the same networks: every output again. Without them, or with the shipped action
+  // network in their place, it is refused before any output, with the reason (FAPP-052).
   rt::ReplayReport with{};
   ASSERT_TRUE(replay_log(*dir_ + "/scratch.log", with, &blobs)) << with.error;
   EXPECT_EQ(with.mismatches, 0u);
   EXPECT_EQ(with.digest, r.digest);
   rt::ReplayReport without{};
-  ASSERT_TRUE(replay_log(*dir_ + "/scratch.log", without)) << without.error;
-  EXPECT_GT(without.mismatches, 0u);
+  EXPECT_FALSE(replay_log(*dir_ + "/scratch.log", without));
+  EXPECT_NE(std::string(without.error).find("flown with substitute action networks"), std::string::npos) << without.error;
+  EXPECT_EQ(without.outputs, 0u);
+  const std::vector<std::vector<std::uint8_t>> other{
+      std::vector<std::uint8_t>(kShippedQuantBlob, kShippedQuantBlob + kShippedQuantBlob_size)};
+  rt::ReplayReport wrong{};
+  EXPECT_FALSE(replay_log(*dir_ + "/scratch.log", wrong, &other));
+  EXPECT_NE(std::string(wrong.error).find("not the ones the log was flown with"), std::string::npos) << wrong.error;
   // A bad override is a clear error and never a flight.
   std::vector<std::vector<std::uint8_t>> bad{net.blob};
   bad[0][bad[0].size() / 3] ^= 0x10;

@@ -53,7 +53,8 @@ JobResult run_imitation(const DemoInput& demo, const std::vector<std::uint8_t>& 
 
 // Replays a flight log of the film app (or any registered app); fills `report`. False with the
 // reason in report.error when it cannot run. A log flown with substitute action networks replays
-// only with the same ones in `action_override` (the log does not carry them: film/app/README.md).
+// only with the same ones in `action_override` (the log names them by CRC-32 but does not carry
+// them; without them, or with others, it is refused with the reason: film/app/README.md).
 bool replay_log(const std::string& path, rt::ReplayReport& report,
                 const std::vector<std::vector<std::uint8_t>>* action_override = nullptr);
 

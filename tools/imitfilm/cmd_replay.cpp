@@ -4,9 +4,9 @@
 // closed-loop) replays only with them (tools/imitation/model_set.hpp): name the same folder.
 //
 // --action-override: a flight flown with substitute action networks (the scratch baseline of
-// `imitfilm closed-loop`, mixed_K/baseline/) replays only with the same networks, which its log does
-// not carry (film/app/README.md, "Substitute action networks"): name the blobs it flew, in segment
-// order (closed-loop writes them beside the log as scratch_segmentI.imfb).
+// `imitfilm closed-loop`, mixed_K/baseline/) replays only with the same networks; its log names them
+// by their blobs' CRC-32s, not their bytes (film/app/README.md, "Substitute action networks"): name
+// the blobs it flew, in segment order (closed-loop writes them beside the log as scratch_segmentI.imfb).
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -74,11 +74,25 @@ bool set_override(const char* value, const char* app_name, char* err, std::size_
 }
 
 void clear_override(bool configured, char* err, std::size_t n) {
-  if (!g_override_set) return;
+  using imitfilm::film::app::ActionOverrideStatus;
   auto& film = ti::film_app();
+  if (!g_override_set) {
+    // The log names the substitute networks it flew (their CRC-32s): say how to replay it.
+    if (!configured && film.action_override_status() == ActionOverrideStatus::kNotGiven) {
+      std::snprintf(err, n, "the log was flown with substitute action networks (the scratch baseline): replay it with "
+                            "--action-override FILE[,FILE...], the blobs it flew (closed-loop wrote them beside the log "
+                            "as scratch_segmentI.imfb)");
+    }
+    return;
+  }
   film.set_action_override(nullptr);
   g_override_set = false;
-  if (!configured && film.action_override_status() != imitfilm::film::app::ActionOverrideStatus::kOk) {
+  if (!configured && film.action_override_status() == ActionOverrideStatus::kNotTheFlown) {
+    std::snprintf(err, n, "--action-override refused: %s",
+                  imitfilm::film::app::to_string(film.action_override_status()));
+    return;
+  }
+  if (!configured && film.action_override_status() != ActionOverrideStatus::kOk) {
     std::snprintf(err, n, "--action-override refused: %s (network %zu of %zu; blob: %s)",
                   imitfilm::film::app::to_string(film.action_override_status()), film.action_override_entry() + 1,
                   g_blobs.size(), imitfilm::models::blob::to_string(film.action_override_blob_status()));
