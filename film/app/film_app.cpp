@@ -206,6 +206,7 @@ ActionOverrideStatus same_as_named(const FilmConfig& c, const ActionNetOverride*
 }  // namespace
 
 FilmAppStatus FilmApp::setup(const FilmConfig& config) {
+  override_status_ = ActionOverrideStatus::kOk;  // this configure's, whichever step refuses it
   if (schedule_ == nullptr || schedule_->n_tasks != kFilmTaskCount) return FilmAppStatus::kScheduleMismatch;
   for (std::size_t i = 0; i < kFilmTaskCount; ++i) {
     if (std::strcmp(schedule_->tasks[i].name, kTaskNames[i]) != 0) return FilmAppStatus::kScheduleMismatch;
@@ -236,7 +237,6 @@ FilmAppStatus FilmApp::setup(const FilmConfig& config) {
   if (candidate_style.model_digest != networks_digest) return FilmAppStatus::kStyleMismatch;
   // Substitute action networks, checked before the app's configuration changes (only the override
   // networks themselves are written; a refused configure never flies).
-  override_status_ = ActionOverrideStatus::kOk;
   if (action_override_ != nullptr) {
     override_status_ = configure_override(*action_override_, candidate_style.n_segments, networks_digest);
     if (override_status_ != ActionOverrideStatus::kOk) return FilmAppStatus::kActionOverrideRefused;

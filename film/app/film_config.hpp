@@ -49,9 +49,9 @@ struct FilmConfig {
   // The style file (decoded at configure time).
   std::uint8_t style_file[kMaxStyleFileBytes] = {};
   std::size_t style_file_size = 0;
-  // The substitute action networks the flight flies, by the CRC-32 of their blobs (0: the shipped
-  // network). FilmApp fills these in from its action override; a configuration that names some
-  // (a replayed log's) flies only with those very blobs set (FAPP-052).
+  // The substitute action networks the flight flies, by the CRC-32 of their blobs (count 0: the
+  // shipped network). FilmApp fills these in from its action override; a configuration that names
+  // some (a replayed log's) flies only with those very blobs set (FAPP-052).
   std::size_t action_override_count = 0;
   std::uint32_t action_override_crc[kMaxSegments] = {};
 };
