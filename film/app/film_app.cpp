@@ -191,20 +191,6 @@ ActionOverrideStatus FilmApp::configure_override(const ActionNetOverride& o, std
   return ActionOverrideStatus::kOk;
 }
 
-namespace {
-// Whether `o` is the set of blobs `c` names (FilmConfig::action_override_crc), in order.
-ActionOverrideStatus same_as_named(const FilmConfig& c, const ActionNetOverride* o) {
-  if (o == nullptr) return ActionOverrideStatus::kNotGiven;
-  if (o->count != c.action_override_count || o->count > kMaxSegments) return ActionOverrideStatus::kNotTheFlown;
-  for (std::size_t i = 0; i < o->count; ++i) {
-    if (o->blob[i] == nullptr || rt::crc32(o->blob[i], o->size[i]) != c.action_override_crc[i]) {
-      return ActionOverrideStatus::kNotTheFlown;
-    }
-  }
-  return ActionOverrideStatus::kOk;
-}
-}  // namespace
-
 FilmAppStatus FilmApp::setup(const FilmConfig& config) {
   override_status_ = ActionOverrideStatus::kOk;  // this configure's, whichever step refuses it
   if (schedule_ == nullptr || schedule_->n_tasks != kFilmTaskCount) return FilmAppStatus::kScheduleMismatch;
@@ -241,18 +227,24 @@ FilmAppStatus FilmApp::setup(const FilmConfig& config) {
     override_status_ = configure_override(*action_override_, candidate_style.n_segments, networks_digest);
     if (override_status_ != ActionOverrideStatus::kOk) return FilmAppStatus::kActionOverrideRefused;
   }
+  // What this flight flies, by each override blob's CRC-32 (none: the shipped network; the blobs
+  // passed configure_override, so each is there). The log's config record names it, and a
+  // configuration that names substitute networks (a log flown with them) flies only with them.
+  const std::size_t flown = action_override_ != nullptr ? action_override_->count : 0;
+  std::uint32_t flown_crc[kMaxSegments] = {};
+  for (std::size_t i = 0; i < flown; ++i) {
+    flown_crc[i] = rt::crc32(action_override_->blob[i], action_override_->size[i]);
+  }
   if (candidate.action_override_count > 0) {
-    // A configuration that names substitute networks (a log flown with them) flies only with them.
-    override_status_ = same_as_named(candidate, action_override_);
+    override_status_ = flown == 0 ? ActionOverrideStatus::kNotGiven
+                       : flown != candidate.action_override_count ||
+                               std::memcmp(flown_crc, candidate.action_override_crc, flown * sizeof flown_crc[0]) != 0
+                           ? ActionOverrideStatus::kNotTheFlown
+                           : ActionOverrideStatus::kOk;
     if (override_status_ != ActionOverrideStatus::kOk) return FilmAppStatus::kActionOverrideRefused;
   }
-  // The log's config record names what this flight flies: the override's blobs, or none.
-  candidate.action_override_count = action_override_ != nullptr ? action_override_->count : 0;
-  for (std::size_t i = 0; i < kMaxSegments; ++i) {
-    candidate.action_override_crc[i] = i < candidate.action_override_count
-                                           ? rt::crc32(action_override_->blob[i], action_override_->size[i])
-                                           : 0u;
-  }
+  candidate.action_override_count = flown;
+  std::memcpy(candidate.action_override_crc, flown_crc, sizeof flown_crc);
   config_ = candidate;
   style_ = candidate_style;
   if (nets_.configure(q) != models::nets::IntStatus::kOk) return FilmAppStatus::kModelsRefused;
